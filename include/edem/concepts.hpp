@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// The roles of the library, each a concept with one job (DESIGN.md section 1).
+///
+/// A **law** is a 1-D constitutive law: a generalised force P(d) from a generalised
+/// deformation d (N from m for axial and slip springs, N m from rad for angular ones),
+/// plus the history it needs. A law is a plain struct whose members are templates on the
+/// scalar type:
+///
+///     struct my_law {
+///       template <class S> struct params { S k; };   // per-spring constants, SI units
+///       template <class S> struct state {};          // per-spring history (may be empty)
+///       static constexpr bool can_break = false;     // may evaluate() report fracture?
+///       template <class S> static void validate(const params<S>&);      // throws
+///       template <class S> static S initial_stiffness(const params<S>&); // dP/dd at d = 0
+///       template <class S> static S max_stiffness(const params<S>&);     // max |dP/dd|
+///       template <class S> static law_response<S> evaluate(const params<S>&, state<S>&, S d);
+///     };
+///
+/// `evaluate` is called exactly once per spring per step with the current deformation; it
+/// may update the history in `state` (hysteresis, fracture) and returns the force and
+/// whether the spring has broken in this call. `initial_stiffness` sets damping
+/// coefficients; `max_stiffness` bounds the stable time step.
+///
+/// **Kinematics** turn node positions into the deformation d and its gradient dd/dx_node;
+/// the force on node n is then -P dd/dx_n for every kinematics, so that the force is the
+/// exact negative gradient of the energy E(d(x)) whenever the law has one.
+
+#include "math/vector.hpp"
+
+#include <array>
+#include <concepts>
+#include <cstddef>
+
+namespace edem {
+
+/// What a law returns for one evaluation.
+template <class S>
+struct law_response {
+  S force;              ///< generalised force: N (axial: tension > 0; slip) or N m (angular)
+  bool broken = false;  ///< true when this evaluation broke the spring (it stays broken)
+};
+
+template <class L, class S>
+concept Law = requires { typename L::template params<S>; typename L::template state<S>; } &&
+              requires(const typename L::template params<S>& p,
+                       typename L::template state<S>& st, S d) {
+                { L::can_break } -> std::convertible_to<bool>;
+                L::validate(p);
+                { L::initial_stiffness(p) } -> std::convertible_to<S>;
+                { L::max_stiffness(p) } -> std::convertible_to<S>;
+                { L::evaluate(p, st, d) } -> std::same_as<law_response<S>>;
+              };
+
+/// A law that also states its stored energy for a monotonic path from the virgin state
+/// (used by the conformance tests: force = dE/dd inside each branch).
+template <class L, class S>
+concept LawWithEnergy =
+    Law<L, S> && requires(const typename L::template params<S>& p,
+                          const typename L::template state<S>& st, S d) {
+      { L::energy(p, st, d) } -> std::convertible_to<S>;
+    };
+
+/// Result of measuring one spring: deformation and its gradient with respect to the
+/// position of each node.
+template <class S, int D, int Arity>
+struct measurement {
+  S deformation;                           ///< m (axial, slip) or rad (angular)
+  std::array<vec<S, D>, Arity> gradient;   ///< dd/dx_node: 1 (axial, slip) or 1/m (angular)
+};
+
+template <class K, class S, int D>
+concept Kinematics =
+    requires { typename K::template reference<S, D>; { K::arity } -> std::convertible_to<int>; } &&
+    requires(const typename K::template reference<S, D>& ref,
+             const std::array<vec<S, D>, static_cast<std::size_t>(K::arity)>& x) {
+      { K::template reference_from<S, D>(x) } -> std::same_as<typename K::template reference<S, D>>;
+      K::template validate<S, D>(ref);
+      { K::template measure<S, D>(ref, x) } -> std::same_as<measurement<S, D, K::arity>>;
+      { K::template stiffness_matrix<S, D>(ref, x, S(1)) };
+    };
+
+/// A spring type is the pair kinematics x law.
+template <class Kin, class Lw>
+struct spring {
+  using kinematics = Kin;
+  using law = Lw;
+};
+
+namespace detail {
+/// Static checks with one readable message per missing piece, instead of a concept dump.
+template <class L, class S>
+constexpr bool check_law() {
+  static_assert(requires { typename L::template params<S>; },
+                "edem law: missing nested `template <class S> struct params`");
+  static_assert(requires { typename L::template state<S>; },
+                "edem law: missing nested `template <class S> struct state` (may be empty)");
+  static_assert(requires { { L::can_break } -> std::convertible_to<bool>; },
+                "edem law: missing `static constexpr bool can_break`");
+  static_assert(requires(const typename L::template params<S>& p) { L::validate(p); },
+                "edem law: missing `static void validate(const params<S>&)`");
+  static_assert(
+      requires(const typename L::template params<S>& p) {
+        { L::initial_stiffness(p) } -> std::convertible_to<S>;
+        { L::max_stiffness(p) } -> std::convertible_to<S>;
+      },
+      "edem law: missing `static S initial_stiffness(const params<S>&)` or `max_stiffness`");
+  static_assert(
+      requires(const typename L::template params<S>& p, typename L::template state<S>& st, S d) {
+        { L::evaluate(p, st, d) } -> std::same_as<law_response<S>>;
+      },
+      "edem law: missing `static law_response<S> evaluate(const params<S>&, state<S>&, S d)`");
+  return Law<L, S>;
+}
+
+template <class K, class S, int D>
+constexpr bool check_kinematics() {
+  static_assert(requires { { K::arity } -> std::convertible_to<int>; },
+                "edem kinematics: missing `static constexpr int arity`");
+  static_assert(requires { typename K::template reference<S, D>; },
+                "edem kinematics: missing nested `template <class S, int D> struct reference`");
+  return Kinematics<K, S, D>;
+}
+}  // namespace detail
+
+}  // namespace edem

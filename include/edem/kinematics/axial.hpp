@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Axial (normal) spring kinematics, METHOD.md section 3.
+///
+/// Two nodes i, j; length L = |x_j - x_i|, deformation d = L - L0 (elongation, tension
+/// positive). Gradient: dd/dx_j = n, dd/dx_i = -n with n = (x_j - x_i) / L, so a positive
+/// (tensile) force pulls the nodes together. Works in any dimension.
+///
+/// Degenerate state: if the nodes coincide during a run (L = 0) the direction is
+/// undefined; the gradient is then zero, i.e. the spring transmits no force in that step
+/// rather than producing NaN. A zero initial length is rejected at construction.
+
+#include "../concepts.hpp"
+#include "../detail/require.hpp"
+
+#include <Eigen/Core>
+
+#include <cmath>
+
+namespace edem {
+
+struct axial {
+  static constexpr int arity = 2;
+  static constexpr const char* name = "axial";
+
+  template <class S, int D>
+  struct reference {
+    S length;  ///< m, rest length L0
+  };
+
+  template <class S, int D>
+  static reference<S, D> reference_from(const std::array<vec<S, D>, 2>& x) {
+    const S length = (x[1] - x[0]).norm();
+    detail::require(detail::is_finite(length) && length > S(0), "axial spring rest length L0",
+                    length, "a finite length > 0 (the two nodes must not coincide)");
+    return {length};
+  }
+
+  template <class S, int D>
+  static void validate(const reference<S, D>& ref) {
+    detail::require_positive("axial spring rest length L0 [m]", ref.length);
+  }
+
+  template <class S, int D>
+  static measurement<S, D, 2> measure(const reference<S, D>& ref,
+                                      const std::array<vec<S, D>, 2>& x) {
+    const vec<S, D> delta = x[1] - x[0];
+    const S length = delta.norm();
+    const vec<S, D> n = length > S(0) ? vec<S, D>(delta / length) : vec<S, D>::Zero();
+    return {length - ref.length, {-n, n}};
+  }
+
+  /// Small-displacement stiffness matrix at the configuration x for generalised stiffness
+  /// k (the material part k g g^T; the geometric part P/L (I - n n^T) vanishes at rest).
+  template <class S, int D>
+  static Eigen::Matrix<S, 2 * D, 2 * D> stiffness_matrix(const reference<S, D>& ref,
+                                                         const std::array<vec<S, D>, 2>& x,
+                                                         S k) {
+    const auto m = measure(ref, x);
+    Eigen::Matrix<S, 2 * D, 1> g;
+    g << m.gradient[0], m.gradient[1];
+    return k * g * g.transpose();
+  }
+};
+
+}  // namespace edem

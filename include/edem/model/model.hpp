@@ -1,0 +1,535 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// The model: particles, one store per spring type, constraints, loads, and the step.
+///
+///     using wall = edem::model<double, 2, edem::particle_viscous, edem::central_difference,
+///                              edem::spring<edem::axial, edem::linear>,
+///                              edem::spring<edem::angular, edem::linear>>;
+///
+/// Everything that varies by type is a template argument, so the step is a fixed sequence
+/// of inlined loops: no virtual call and no branch on spring type inside a loop.
+/// Driven nodes, nodal loads and their time functions are per-node (a handful per model)
+/// and use std::function; nothing per spring does.
+
+#include "../concepts.hpp"
+#include "../detail/require.hpp"
+#include "events.hpp"
+#include "particles.hpp"
+#include "spring_store.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace edem {
+
+/// Thrown when positions become non-finite: names the step and the particle.
+struct nonfinite_state : std::runtime_error {
+  std::uint64_t step;
+  index_t particle;
+  nonfinite_state(std::uint64_t step_, index_t particle_, const std::string& what)
+      : std::runtime_error(what), step(step_), particle(particle_) {}
+};
+
+/// Which side of a one-sided roller is forbidden.
+enum class roller_side {
+  below_max,  ///< coordinate may not exceed the bound (blocks upward motion for y)
+  above_min,  ///< coordinate may not fall below the bound
+};
+
+namespace detail {
+template <class T, class... Ts>
+constexpr std::size_t index_of() {
+  constexpr bool matches[] = {std::is_same_v<T, Ts>...};
+  for (std::size_t i = 0; i < sizeof...(Ts); ++i)
+    if (matches[i]) return i;
+  return sizeof...(Ts);
+}
+template <class... Ts>
+constexpr bool all_distinct() {
+  constexpr std::size_t n = sizeof...(Ts);
+  constexpr std::size_t idx[] = {index_of<Ts, Ts...>()...};
+  for (std::size_t i = 0; i < n; ++i)
+    if (idx[i] != i) return false;
+  return true;
+}
+}  // namespace detail
+
+template <class S, int D, class Damping, class Integrator, class... Springs>
+class model {
+  static_assert(std::is_floating_point_v<S> || !std::is_integral_v<S>,
+                "edem::model: the scalar type must be a floating-point-like type");
+  static_assert(D == 2 || D == 3, "edem::model: dimension must be 2 or 3");
+  static_assert(sizeof...(Springs) > 0, "edem::model: give at least one spring type");
+  static_assert(detail::all_distinct<Springs...>(),
+                "edem::model: each spring type may appear only once in the list");
+
+ public:
+  using scalar = S;
+  static constexpr int dim = D;
+  using damping_policy = Damping;
+  using integrator = Integrator;
+  using damping_params = typename Damping::template params<S>;
+  using particles_type = particle_set<S, D>;
+  using vector = vec<S, D>;
+  template <class Spring>
+  using store_type =
+      spring_store<S, D, typename Spring::kinematics, typename Spring::law>;
+  using stores_type = std::tuple<store_type<Springs>...>;
+  template <class Spring>
+  static constexpr std::size_t store_index = detail::index_of<Spring, Springs...>();
+
+  /// dt in s. Damping parameters per the policy (e.g. {h} for particle_viscous).
+  explicit model(S dt, damping_params damping = {}) : m_damping(damping) {
+    set_dt(dt);
+    Damping::validate(m_damping);
+  }
+
+  // ----- building --------------------------------------------------------------------
+
+  index_t add_particle(const vector& position, S mass) {
+    m_dirty = true;
+    return m_particles.add(position, mass);
+  }
+
+  /// Adds a spring whose rest geometry is taken from the nodes' current positions.
+  template <class Spring>
+  std::size_t add(const typename store_type<Spring>::nodes_type& nodes,
+                  const typename store_type<Spring>::params_type& params) {
+    check_nodes<Spring>(nodes);
+    using K = typename Spring::kinematics;
+    const auto ref = K::template reference_from<S, D>(gather_initial<Spring>(nodes));
+    return add<Spring>(nodes, params, ref);
+  }
+
+  /// Adds a spring with an explicit rest geometry (L0, s0 or theta0).
+  template <class Spring>
+  std::size_t add(const typename store_type<Spring>::nodes_type& nodes,
+                  const typename store_type<Spring>::params_type& params,
+                  const typename store_type<Spring>::reference_type& reference) {
+    static_assert(store_index<Spring> < sizeof...(Springs),
+                  "edem::model::add: this spring type is not in the model's spring list");
+    check_nodes<Spring>(nodes);
+    m_dirty = true;
+    return springs<Spring>().add(nodes, reference, params);
+  }
+
+  /// Fixes every coordinate of particle i at its current position.
+  void fix(index_t i) {
+    for (int k = 0; k < D; ++k) fix(i, k);
+  }
+  /// Fixes coordinate k of particle i at its current value.
+  void fix(index_t i, int k) {
+    check_dof(i, k);
+    m_fixed.push_back({i, k, m_particles.x[m_particles.offset(i) + static_cast<std::size_t>(k)]});
+    m_dirty = true;
+  }
+
+  /// One-sided roller: coordinate k of particle i may not pass `bound` [m] on the given
+  /// side. A particle that would pass it is put back on the bound with zero velocity in
+  /// that direction (a perfectly plastic contact); it may leave the bound freely.
+  void add_roller(index_t i, int k, S bound, roller_side side) {
+    check_dof(i, k);
+    detail::require_finite("roller bound [m]", bound);
+    m_rollers.push_back({i, k, bound, side});
+  }
+
+  /// Prescribed motion: coordinate k of particle i follows x0_k + u(t), u in m, t in s.
+  void prescribe(index_t i, int k, std::function<S(S)> displacement) {
+    check_dof(i, k);
+    detail::require(static_cast<bool>(displacement), "prescribed displacement function",
+                    "empty", "a callable u(t) [m]");
+    m_prescribed.push_back({i, k, std::move(displacement)});
+    m_dirty = true;
+  }
+  /// Prescribed constant velocity [m/s] of coordinate k of particle i, from t = 0.
+  void prescribe_velocity(index_t i, int k, S velocity) {
+    detail::require_finite("prescribed velocity [m/s]", velocity);
+    prescribe(i, k, [velocity](S t) { return velocity * t; });
+  }
+
+  /// Nodal force F [N] on particle i, scaled by factor(t) (constant 1 if not given).
+  void add_load(index_t i, const vector& force, std::function<S(S)> factor = {}) {
+    check_particle(i, "load particle index");
+    detail::require(detail::is_finite(force), "nodal load [N]", force, "finite components");
+    m_loads.push_back({i, force, std::move(factor)});
+  }
+
+  /// Gravitational acceleration [m/s^2] acting on every particle (m g).
+  void set_gravity(const vector& g) {
+    detail::require(detail::is_finite(g), "gravity [m/s^2]", g, "finite components");
+    m_gravity = g;
+    m_has_gravity = !g.isZero();
+  }
+
+  void set_damping(const damping_params& p) {
+    Damping::validate(p);
+    m_damping = p;
+    m_dirty = true;
+  }
+
+  void set_dt(S dt) {
+    detail::require_positive("time step dt [s]", dt);
+    m_dt = dt;
+    m_dirty = true;
+  }
+
+  /// Opt out of the stable-time-step check (for experiments with the scheme itself).
+  void allow_unstable_dt(bool allow = true) { m_allow_unstable_dt = allow; }
+
+  // ----- access -----------------------------------------------------------------------
+
+  particles_type& particles() { return m_particles; }
+  const particles_type& particles() const { return m_particles; }
+  template <class Spring>
+  store_type<Spring>& springs() {
+    return std::get<store_index<Spring>>(m_stores);
+  }
+  template <class Spring>
+  const store_type<Spring>& springs() const {
+    return std::get<store_index<Spring>>(m_stores);
+  }
+  stores_type& stores() { return m_stores; }
+  const stores_type& stores() const { return m_stores; }
+
+  [[nodiscard]] S dt() const { return m_dt; }
+  [[nodiscard]] S time() const { return m_time; }
+  [[nodiscard]] std::uint64_t step_count() const { return m_step; }
+  [[nodiscard]] std::size_t broken_count() const { return m_broken; }
+  [[nodiscard]] const damping_params& damping() const { return m_damping; }
+
+  /// Upper bound on the highest natural circular frequency [rad/s] by Gershgorin's theorem
+  /// on M^-1 K, K assembled from each spring's largest stiffness at the current geometry.
+  /// Rows of fixed and prescribed coordinates are left out (they are not unknowns).
+  [[nodiscard]] S omega_max_estimate() const {
+    const std::size_t n = m_particles.x.size();
+    std::vector<S> row(n, S(0));
+    for_each_store([&](const auto& st) {
+      using St = std::decay_t<decltype(st)>;
+      using K = typename St::kinematics;
+      using L = typename St::law;
+      for (std::size_t s = 0; s < st.size(); ++s) {
+        if (st.broken[s]) continue;
+        const auto Ke = K::template stiffness_matrix<S, D>(st.reference[s], st.gather(m_particles.x, s),
+                                                           L::max_stiffness(st.params[s]));
+        for (std::size_t a = 0; a < St::n_nodes; ++a)
+          for (int k = 0; k < D; ++k) {
+            const auto r = static_cast<Eigen::Index>(a) * D + k;
+            row[m_particles.offset(st.nodes[s][a]) + static_cast<std::size_t>(k)] +=
+                Ke.row(r).cwiseAbs().sum();
+          }
+      }
+    });
+    std::vector<std::uint8_t> constrained = constrained_dofs();
+    S w2 = S(0);
+    for (std::size_t r = 0; r < n; ++r)
+      if (!constrained[r]) w2 = std::max(w2, row[r] * m_particles.inv_mass[r / D]);
+    using std::sqrt;
+    return sqrt(w2);
+  }
+
+  /// Largest stable central-difference step by the Gershgorin bound: 2 / omega_max [s].
+  /// The bound is conservative (a slightly larger dt may still be stable).
+  [[nodiscard]] S stable_dt() const {
+    const S w = omega_max_estimate();
+    return w > S(0) ? S(2) / w : std::numeric_limits<S>::infinity();
+  }
+
+  /// Kinetic energy [J] from the stored velocities (half-step velocities for central
+  /// difference: use it for balances with that in mind).
+  [[nodiscard]] S kinetic_energy() const {
+    S e = S(0);
+    for (std::size_t r = 0; r < m_particles.v.size(); ++r)
+      e += m_particles.mass[r / D] * m_particles.v[r] * m_particles.v[r] / S(2);
+    return e;
+  }
+
+  /// Elastic energy [J] stored in intact springs (all laws must state their energy).
+  [[nodiscard]] S spring_energy() const {
+    S e = S(0);
+    for_each_store([&](const auto& st) { e += st.energy(m_particles); });
+    return e;
+  }
+
+  // ----- the step ---------------------------------------------------------------------
+
+  /// One explicit step, phases in the method's order (DESIGN.md section 3).
+  template <class Observer = null_observer>
+  void step(Observer& observer) {
+    if (m_dirty) prepare();
+    constexpr bool damped = Damping::per_particle;
+    const S t_forces = Integrator::forces_at_end ? m_time + m_dt : m_time;
+
+    Integrator::template before_forces<damped>(m_particles, m_dt);
+    if constexpr (Integrator::forces_at_end) apply_constraints();  // x(n+1) is known here
+    apply_prescribed_motion(t_forces);                // driven nodes at force time
+    compute_forces(t_forces);                         // clear, springs, external loads
+    Integrator::template after_forces<damped>(m_particles, m_dt);  // damping + integrate
+    apply_constraints();                              // fixed, prescribed, rollers at t+dt
+    const std::uint64_t this_step = m_step;
+    const S this_time = m_time;
+    m_time += m_dt;
+    ++m_step;
+    check_finite(this_step);
+    fracture_bookkeeping(observer, this_step, this_time);
+    if constexpr (requires { observer.on_step(*this); }) observer.on_step(*this);
+  }
+
+  void step() {
+    null_observer none;
+    step(none);
+  }
+
+  template <class Observer = null_observer>
+  void run(std::uint64_t steps, Observer& observer) {
+    for (std::uint64_t n = 0; n < steps; ++n) step(observer);
+  }
+  void run(std::uint64_t steps) {
+    null_observer none;
+    run(steps, none);
+  }
+
+  /// Forces at the current positions without stepping (clears and refills particles.f).
+  /// Law history is advanced as in a step, so use it on elastic models or copies.
+  void evaluate_forces() {
+    if (m_dirty) prepare();
+    compute_forces(m_time);
+  }
+
+ private:
+  struct fixed_dof {
+    index_t i;
+    int k;
+    S value;
+  };
+  struct roller {
+    index_t i;
+    int k;
+    S bound;
+    roller_side side;
+  };
+  struct prescribed_dof {
+    index_t i;
+    int k;
+    std::function<S(S)> u;
+  };
+  struct nodal_load {
+    index_t i;
+    vector force;
+    std::function<S(S)> factor;
+  };
+
+  template <class F>
+  void for_each_store(F&& f) {
+    std::apply([&](auto&... st) { (f(st), ...); }, m_stores);
+  }
+  template <class F>
+  void for_each_store(F&& f) const {
+    std::apply([&](const auto&... st) { (f(st), ...); }, m_stores);
+  }
+  template <class F>
+  void for_each_store_indexed(F&& f) {
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      (f(std::integral_constant<std::size_t, I>{}, std::get<I>(m_stores)), ...);
+    }(std::index_sequence_for<Springs...>{});
+  }
+
+  void check_particle(index_t i, const char* what) const {
+    detail::require(i >= 0 && i < m_particles.size(), what, i,
+                    "an index in [0, " + std::to_string(m_particles.size()) + ")");
+  }
+  void check_dof(index_t i, int k) const {
+    check_particle(i, "constrained particle index");
+    detail::require(k >= 0 && k < D, "coordinate index", k,
+                    "0.." + std::to_string(D - 1));
+  }
+  template <class Spring>
+  void check_nodes(const typename store_type<Spring>::nodes_type& nodes) const {
+    for (std::size_t a = 0; a < nodes.size(); ++a) {
+      check_particle(nodes[a], "spring node index");
+      for (std::size_t b = 0; b < a; ++b)
+        detail::require(nodes[a] != nodes[b], "spring node index (repeated)", nodes[a],
+                        "distinct nodes in one spring");
+    }
+  }
+  template <class Spring>
+  auto gather_initial(const typename store_type<Spring>::nodes_type& nodes) const {
+    std::array<vector, store_type<Spring>::n_nodes> x;
+    for (std::size_t a = 0; a < nodes.size(); ++a) x[a] = m_particles.position(nodes[a]);
+    return x;
+  }
+
+  std::vector<std::uint8_t> constrained_dofs() const {
+    std::vector<std::uint8_t> c(m_particles.x.size(), 0);
+    for (const auto& d : m_fixed) c[m_particles.offset(d.i) + static_cast<std::size_t>(d.k)] = 1;
+    for (const auto& d : m_prescribed)
+      c[m_particles.offset(d.i) + static_cast<std::size_t>(d.k)] = 1;
+    return c;
+  }
+
+  /// Derived data that depends on topology, masses, damping and dt; run before a step
+  /// whenever any of those changed.
+  void prepare() {
+    compute_damping_coefficients();
+    const S limit = stable_dt();
+    if (!(m_dt <= limit) && !m_allow_unstable_dt) {
+      throw std::domain_error("time step dt = " + detail::show(m_dt) +
+                              " s exceeds the stable limit 2/omega_max = " + detail::show(limit) +
+                              " s (Gershgorin bound on the highest frequency); reduce dt, "
+                              "or call allow_unstable_dt() to step anyway");
+    }
+    m_dirty = false;
+    if constexpr (Integrator::forces_at_end) compute_forces(m_time);
+  }
+
+  void compute_damping_coefficients() {
+    std::fill(m_particles.damping.begin(), m_particles.damping.end(), S(0));
+    if constexpr (Damping::per_particle || Damping::per_spring) {
+      std::vector<S> node_k(m_particles.mass.size(), S(0));
+      for_each_store([&](auto& st) {
+        using St = std::decay_t<decltype(st)>;
+        using K = typename St::kinematics;
+        using L = typename St::law;
+        for (std::size_t s = 0; s < st.size(); ++s) {
+          const auto x = st.gather(m_particles.x, s);
+          const auto Ke = K::template stiffness_matrix<S, D>(st.reference[s], x, S(1));
+          const S k0 = L::initial_stiffness(st.params[s]);
+          S inv_m_eff = S(0);
+          for (std::size_t a = 0; a < St::n_nodes; ++a) {
+            const auto idx = static_cast<Eigen::Index>(a) * D;
+            const Eigen::Matrix<S, D, D> block = Ke.template block<D, D>(idx, idx);
+            const S w = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<S, D, D>>(
+                            block, Eigen::EigenvaluesOnly)
+                            .eigenvalues()
+                            .maxCoeff();
+            node_k[static_cast<std::size_t>(st.nodes[s][a])] += k0 * w;
+            inv_m_eff += w * m_particles.inv_mass[static_cast<std::size_t>(st.nodes[s][a])];
+          }
+          using std::sqrt;
+          if constexpr (Damping::per_spring)
+            st.dashpot[s] =
+                inv_m_eff > S(0) ? S(2) * m_damping.h * sqrt(k0 / inv_m_eff) : S(0);
+        }
+      });
+      if constexpr (Damping::per_particle) {
+        using std::sqrt;
+        for (std::size_t i = 0; i < node_k.size(); ++i)
+          m_particles.damping[i] = S(2) * m_damping.h * sqrt(m_particles.mass[i] * node_k[i]);
+      }
+    }
+  }
+
+  void apply_prescribed_motion(S t) {
+    for (const auto& d : m_prescribed) {
+      const std::size_t r = m_particles.offset(d.i) + static_cast<std::size_t>(d.k);
+      m_particles.x[r] = m_particles.x0[r] + d.u(t);
+    }
+  }
+
+  void compute_forces(S t) {
+    std::fill(m_particles.f.begin(), m_particles.f.end(), S(0));
+    for_each_store([&](auto& st) {
+      st.template accumulate<Damping::per_spring>(m_particles, 0, st.size());
+    });
+    for (const auto& l : m_loads) {
+      const S factor = l.factor ? l.factor(t) : S(1);
+      Eigen::Map<vector>(m_particles.f.data() + m_particles.offset(l.i)) += factor * l.force;
+    }
+    if (m_has_gravity) {
+      for (std::size_t i = 0; i < m_particles.mass.size(); ++i)
+        Eigen::Map<vector>(m_particles.f.data() + i * D) += m_particles.mass[i] * m_gravity;
+    }
+  }
+
+  void apply_constraints() {
+    const S t_next = m_time + m_dt;
+    for (const auto& d : m_fixed) {
+      const std::size_t r = m_particles.offset(d.i) + static_cast<std::size_t>(d.k);
+      m_particles.x[r] = d.value;
+      m_particles.v[r] = S(0);
+    }
+    for (const auto& d : m_prescribed) {
+      const std::size_t r = m_particles.offset(d.i) + static_cast<std::size_t>(d.k);
+      const S u1 = d.u(t_next);
+      m_particles.v[r] = (u1 - d.u(m_time)) / m_dt;
+      m_particles.x[r] = m_particles.x0[r] + u1;
+    }
+    for (const auto& c : m_rollers) {
+      const std::size_t r = m_particles.offset(c.i) + static_cast<std::size_t>(c.k);
+      const bool past = c.side == roller_side::below_max ? m_particles.x[r] > c.bound
+                                                         : m_particles.x[r] < c.bound;
+      if (past) {
+        m_particles.x[r] = c.bound;
+        m_particles.v[r] = S(0);
+      }
+    }
+  }
+
+  void check_finite(std::uint64_t step) const {
+    const auto& x = m_particles.x;
+    for (std::size_t r = 0; r < x.size(); ++r) {
+      if (!detail::is_finite(x[r])) {
+        const auto i = static_cast<index_t>(r / D);
+        throw nonfinite_state(step, i,
+                              "non-finite state in step " + std::to_string(step) +
+                                  ": particle " + std::to_string(i) + " has position " +
+                                  detail::show(m_particles.position(i)) +
+                                  " (the run is unstable or a law returned a non-finite "
+                                  "force; check dt against stable_dt() and the parameters)");
+      }
+    }
+  }
+
+  template <class Observer>
+  void fracture_bookkeeping(Observer& observer, std::uint64_t step, S time) {
+    for_each_store_indexed([&](auto I, auto& st) {
+      if (st.newly_broken.empty()) return;
+      for (const auto& b : st.newly_broken) {
+        ++m_broken;
+        if constexpr (requires(fracture_event<S> e) { observer.on_fracture(*this, e); }) {
+          fracture_event<S> e;
+          e.store = decltype(I)::value;
+          e.spring = b.spring;
+          e.arity = std::decay_t<decltype(st)>::arity;
+          for (std::size_t a = 0; a < st.nodes[b.spring].size(); ++a)
+            e.nodes[a] = st.nodes[b.spring][a];
+          e.step = step;
+          e.time = time;
+          e.deformation = b.deformation;
+          e.force_before = st.force[b.spring];
+          observer.on_fracture(*this, e);
+        }
+        st.force[b.spring] = S(0);
+      }
+      st.newly_broken.clear();
+    });
+  }
+
+  particles_type m_particles;
+  stores_type m_stores;
+  damping_params m_damping;
+  S m_dt{};
+  S m_time{0};
+  std::uint64_t m_step = 0;
+  std::size_t m_broken = 0;
+  bool m_dirty = true;
+  bool m_allow_unstable_dt = false;
+  bool m_has_gravity = false;
+  vector m_gravity = vector::Zero();
+  std::vector<fixed_dof> m_fixed;
+  std::vector<roller> m_rollers;
+  std::vector<prescribed_dof> m_prescribed;
+  std::vector<nodal_load> m_loads;
+};
+
+}  // namespace edem
