@@ -12,6 +12,7 @@
 #include "damping/none.hpp"
 #include "damping/particle_viscous.hpp"
 #include "damping/spring_dashpot.hpp"
+#include "damping/mass_proportional.hpp"
 #include "integrators/central_difference.hpp"
 #include "integrators/velocity_verlet.hpp"
 #include "model/particles.hpp"

@@ -12,6 +12,8 @@
 
 #include "../detail/require.hpp"
 
+#include <cmath>
+
 namespace edem {
 
 struct particle_viscous {
@@ -24,6 +26,12 @@ struct particle_viscous {
   template <class S>
   static void validate(const params<S>& p) {
     detail::require_non_negative("particle viscous damping factor h", p.h);
+  }
+  /// C [N s/m] of a particle of mass m [kg] whose springs present stiffness k [N/m].
+  template <class S>
+  static S particle_coefficient(const params<S>& p, S m, S k) {
+    using std::sqrt;
+    return S(2) * p.h * sqrt(m * k);
   }
 };
 

@@ -12,6 +12,8 @@
 
 #include "../detail/require.hpp"
 
+#include <cmath>
+
 namespace edem {
 
 struct spring_dashpot {
@@ -24,6 +26,12 @@ struct spring_dashpot {
   template <class S>
   static void validate(const params<S>& p) {
     detail::require_non_negative("spring dashpot damping factor h", p.h);
+  }
+  /// c of a spring with effective mass m_eff [kg] and initial stiffness k0.
+  template <class S>
+  static S spring_coefficient(const params<S>& p, S m_eff, S k0) {
+    using std::sqrt;
+    return S(2) * p.h * sqrt(m_eff * k0);
   }
 };
 

@@ -415,16 +415,16 @@ class model {
             node_k[static_cast<std::size_t>(st.nodes[s][a])] += k0 * w;
             inv_m_eff += w * m_particles.inv_mass[static_cast<std::size_t>(st.nodes[s][a])];
           }
-          using std::sqrt;
           if constexpr (Damping::per_spring)
-            st.dashpot[s] =
-                inv_m_eff > S(0) ? S(2) * m_damping.h * sqrt(k0 / inv_m_eff) : S(0);
+            st.dashpot[s] = inv_m_eff > S(0)
+                                ? Damping::spring_coefficient(m_damping, S(1) / inv_m_eff, k0)
+                                : S(0);
         }
       });
       if constexpr (Damping::per_particle) {
-        using std::sqrt;
         for (std::size_t i = 0; i < node_k.size(); ++i)
-          m_particles.damping[i] = S(2) * m_damping.h * sqrt(m_particles.mass[i] * node_k[i]);
+          m_particles.damping[i] =
+              Damping::particle_coefficient(m_damping, m_particles.mass[i], node_k[i]);
       }
     }
   }
