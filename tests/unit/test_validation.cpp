@@ -96,6 +96,12 @@ TEST_CASE("bad constraints, loads, damping and dt are rejected") {
                                       {"prescribed displacement", "callable"});
   expect_error<std::invalid_argument>([&] { m.prescribe_velocity(a, 0, inf); },
                                       {"prescribed velocity", "inf"});
+  m.fix(a, 0);
+  expect_error<std::invalid_argument>([&] { m.fix(a, 0); }, {"fix: coordinate 0", "already fixed"});
+  expect_error<std::invalid_argument>([&] { m.prescribe_velocity(a, 0, 1.0); },
+                                      {"prescribe: coordinate 0", "already fixed or prescribed"});
+  m.prescribe_velocity(a, 1, 1.0);
+  expect_error<std::invalid_argument>([&] { m.fix(a, 1); }, {"fix: coordinate 1", "prescribed"});
   expect_error<std::invalid_argument>([&] { m.add_load(5, V(1, 0)); }, {"load particle", "5"});
   expect_error<std::invalid_argument>([&] { m.add_load(a, V(qnan, 0)); }, {"nodal load", "nan"});
   expect_error<std::invalid_argument>([&] { m.set_gravity(V(0, inf)); }, {"gravity", "inf"});

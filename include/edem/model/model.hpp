@@ -131,6 +131,7 @@ class model {
   /// Fixes coordinate k of particle i at its current value.
   void fix(index_t i, int k) {
     check_dof(i, k);
+    check_not_driven(i, k, "fix");
     m_fixed.push_back({i, k, m_particles.x[m_particles.offset(i) + static_cast<std::size_t>(k)]});
     m_dirty = true;
   }
@@ -147,6 +148,7 @@ class model {
   /// Prescribed motion: coordinate k of particle i follows x0_k + u(t), u in m, t in s.
   void prescribe(index_t i, int k, std::function<S(S)> displacement) {
     check_dof(i, k);
+    check_not_driven(i, k, "prescribe");
     detail::require(static_cast<bool>(displacement), "prescribed displacement function",
                     "empty", "a callable u(t) [m]");
     m_prescribed.push_back({i, k, std::move(displacement)});
@@ -352,6 +354,16 @@ class model {
     check_particle(i, "constrained particle index");
     detail::require(k >= 0 && k < D, "coordinate index", k,
                     "0.." + std::to_string(D - 1));
+  }
+  /// A coordinate is either fixed or prescribed, once: a second rule would silently win.
+  void check_not_driven(index_t i, int k, const char* action) const {
+    const auto taken = [&](const auto& list) {
+      return std::any_of(list.begin(), list.end(),
+                         [&](const auto& d) { return d.i == i && d.k == k; });
+    };
+    detail::require(!taken(m_fixed) && !taken(m_prescribed),
+                    std::string(action) + ": coordinate " + std::to_string(k) + " of particle",
+                    i, "a coordinate that is not already fixed or prescribed");
   }
   template <class Spring>
   void check_nodes(const typename store_type<Spring>::nodes_type& nodes) const {
