@@ -9,8 +9,11 @@
 ///     F(n+1)   = forces at x(n+1)
 ///     v(n+1)   = [v(n+1/2) + dt/2 F(n+1)/m] / (1 + C dt/2m)   (implicit in the second)
 ///
-/// Undamped, the positions are identical to central difference's; with damping the two
-/// differ at O(dt^2). Needs forces at the start: the model evaluates them before step 0.
+/// Eliminating v(n) from these formulas gives exactly the central-difference recursion for
+/// v(n+1/2), with or without particle damping: the positions are those of central
+/// difference started from v(-1/2) = v(0) - dt/2 a(0) (the physics tests measure 4e-16 m).
+/// What differs is where velocities are known, and the start. Needs forces at the start:
+/// the model evaluates them before step 0.
 
 #include "../model/particles.hpp"
 

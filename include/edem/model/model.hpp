@@ -213,6 +213,9 @@ class model {
   /// Upper bound on the highest natural circular frequency [rad/s] by Gershgorin's theorem
   /// on M^-1 K, K assembled from each spring's largest stiffness at the current geometry.
   /// Rows of fixed and prescribed coordinates are left out (they are not unknowns).
+  /// Only the material stiffness enters: the geometric stiffness of prestressed springs
+  /// (P/L for axial, M d2theta/dx2 for angular) is left out, which is negligible at timber
+  /// strains but means a strongly prestressed model can exceed the estimate.
   [[nodiscard]] S omega_max_estimate() const {
     const std::size_t n = m_particles.x.size();
     std::vector<S> row(n, S(0));
@@ -413,7 +416,10 @@ class model {
         using K = typename St::kinematics;
         using L = typename St::law;
         for (std::size_t s = 0; s < st.size(); ++s) {
-          const auto x = st.gather(m_particles.x, s);
+          if (st.broken[s]) continue;
+          // initial geometry: the coefficients are those of the undeformed model, whenever
+          // they are recomputed (e.g. after set_dt in the middle of a run)
+          const auto x = st.gather(m_particles.x0, s);
           const auto Ke = K::template stiffness_matrix<S, D>(st.reference[s], x, S(1));
           const S k0 = L::initial_stiffness(st.params[s]);
           S inv_m_eff = S(0);
