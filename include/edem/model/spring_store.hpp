@@ -76,9 +76,9 @@ struct spring_store {
   template <bool WithDashpot>
   void accumulate(particle_set<S, D>& p, std::size_t begin, std::size_t end) {
     for (std::size_t s = begin; s < end; ++s) {
-      if constexpr (Lw::can_break) {
-        if (broken[s]) continue;
-      }
+      // checked for every law, not only those that can break: a spring can also be removed
+      // from outside (a frame joint whose partner component broke)
+      if (broken[s]) continue;
       const auto x = gather(p.x, s);
       const auto m = Kin::template measure<S, D>(reference[s], x);
       const law_response<S> r = Lw::evaluate(params[s], state[s], m.deformation);

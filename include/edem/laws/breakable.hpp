@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// `breakable<Law>`: the same constitutive law, declared as one that can break.
+///
+/// The law itself never reports fracture; the adapter only sets `can_break = true` so that the
+/// spring store keeps (and checks) the broken flag of its springs: the store compiles the
+/// broken-spring skip away for laws with `can_break == false` (a cost-free hot loop), so a
+/// spring of such a law cannot be removed from outside. Use it for a component that must be
+/// removable together with its partner, e.g. the linear shear component of a frame joint
+/// (laws/frame_joint.hpp): spring<shear_component, breakable<linear>>.
+///
+/// Force, stiffness, energy and units are exactly the wrapped law's; once the adapter's state
+/// is marked broken it returns zero force and zero energy.
+
+#include "../concepts.hpp"
+
+namespace edem {
+
+template <class Law>
+struct breakable {
+  using wrapped = Law;
+
+  template <class S>
+  using params = typename Law::template params<S>;
+
+  template <class S>
+  struct state {
+    typename Law::template state<S> inner{};  ///< the wrapped law's history
+    bool broken = false;                       ///< set when a wrapped fracture was reported
+  };
+
+  static constexpr bool can_break = true;
+
+  template <class S>
+  static void validate(const params<S>& p) {
+    Law::validate(p);
+  }
+  template <class S>
+  static S initial_stiffness(const params<S>& p) {
+    return Law::initial_stiffness(p);
+  }
+  template <class S>
+  static S max_stiffness(const params<S>& p) {
+    return Law::max_stiffness(p);
+  }
+  template <class S>
+  static law_response<S> evaluate(const params<S>& p, state<S>& st, S d) {
+    if (st.broken) return {S(0), false};
+    const law_response<S> r = Law::evaluate(p, st.inner, d);
+    if (r.broken) st.broken = true;
+    return r;
+  }
+  template <class S>
+  static S energy(const params<S>& p, const state<S>& st, S d)
+    requires LawWithEnergy<Law, S>
+  {
+    return st.broken ? S(0) : Law::energy(p, st.inner, d);
+  }
+};
+
+}  // namespace edem
