@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: MIT
+file(GLOB edem_bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+if(NOT edem_bench_sources)
+  message(STATUS "edem: no bench/*.cpp yet, edem_bench not built")
+  return()
+endif()
+
+add_executable(edem_bench ${edem_bench_sources})
+target_link_libraries(edem_bench PRIVATE edem::edem benchmark::benchmark_main)
+if(EDEM_HAVE_OPENMP)
+  target_link_libraries(edem_bench PRIVATE OpenMP::OpenMP_CXX)
+endif()
+edem_target_warnings(edem_bench)
+if(EDEM_NATIVE)
+  target_compile_options(edem_bench PRIVATE -march=native)
+endif()
+
+# Not a measurement: just proves every benchmark runs (Google Benchmark 1.7: seconds).
+add_test(NAME bench.smoke COMMAND edem_bench --benchmark_min_time=0.01)
+set_tests_properties(bench.smoke PROPERTIES LABELS bench)

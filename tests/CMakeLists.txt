@@ -1,0 +1,64 @@
+# SPDX-License-Identifier: MIT
+include(doctest)  # doctest_discover_tests(); found via doctest's CMake package directory
+
+# ---------------------------------------------------------------- unit tests
+# Every tests/**/*.cpp except main.cpp and the static/ and package/ trees (built separately).
+file(GLOB_RECURSE _edem_all_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+set(edem_test_sources "")
+foreach(src IN LISTS _edem_all_test_sources)
+  file(RELATIVE_PATH rel "${CMAKE_CURRENT_SOURCE_DIR}" "${src}")
+  if(NOT rel STREQUAL "main.cpp" AND NOT rel MATCHES "^(static|package)/")
+    list(APPEND edem_test_sources "${src}")
+  endif()
+endforeach()
+
+add_executable(edem_tests main.cpp ${edem_test_sources})
+target_link_libraries(edem_tests PRIVATE edem::edem doctest::doctest)
+if(EDEM_HAVE_OPENMP)
+  target_link_libraries(edem_tests PRIVATE OpenMP::OpenMP_CXX)
+endif()
+edem_target_warnings(edem_tests)
+
+# One ctest test per TEST_CASE, listed after each build (no re-configure for new cases).
+doctest_discover_tests(edem_tests PROPERTIES LABELS unit)
+
+# ---------------------------------------------------------------- compile-time checks
+add_subdirectory(static)
+
+# ---------------------------------------------------------------- package consumers
+# Checks that edem works for users: installed + find_package(), and add_subdirectory().
+# Eigen3_DIR is handed on so the consumers find the same Eigen as this build.
+set(edem_package_prefix "${PROJECT_BINARY_DIR}/package-prefix")
+set(edem_consumer_options
+  "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+  "-DEigen3_DIR=${Eigen3_DIR}")
+
+add_test(NAME package.install
+  COMMAND ${CMAKE_COMMAND} --install "${PROJECT_BINARY_DIR}" --prefix "${edem_package_prefix}")
+set_tests_properties(package.install PROPERTIES
+  LABELS package
+  FIXTURES_SETUP edem_installed)
+
+add_test(NAME package.find_package
+  COMMAND ${CMAKE_CTEST_COMMAND}
+    --build-and-test
+      "${CMAKE_CURRENT_SOURCE_DIR}/package/find_package"
+      "${CMAKE_CURRENT_BINARY_DIR}/package/find_package"
+    --build-generator ${CMAKE_GENERATOR}
+    --build-makeprogram ${CMAKE_MAKE_PROGRAM}
+    --build-options ${edem_consumer_options} "-DCMAKE_PREFIX_PATH=${edem_package_prefix}"
+    --test-command edem_consumer)
+set_tests_properties(package.find_package PROPERTIES
+  LABELS package
+  FIXTURES_REQUIRED edem_installed)
+
+add_test(NAME package.add_subdirectory
+  COMMAND ${CMAKE_CTEST_COMMAND}
+    --build-and-test
+      "${CMAKE_CURRENT_SOURCE_DIR}/package/add_subdirectory"
+      "${CMAKE_CURRENT_BINARY_DIR}/package/add_subdirectory"
+    --build-generator ${CMAKE_GENERATOR}
+    --build-makeprogram ${CMAKE_MAKE_PROGRAM}
+    --build-options ${edem_consumer_options} "-DEDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    --test-command edem_consumer)
+set_tests_properties(package.add_subdirectory PROPERTIES LABELS package)
