@@ -18,6 +18,10 @@ if(EDEM_HAVE_OPENMP)
   target_link_libraries(edem_tests PRIVATE OpenMP::OpenMP_CXX)
 endif()
 edem_target_warnings(edem_tests)
+# Every test file includes Eigen, doctest and most of edem: parse them once. main.cpp is
+# left out because it must define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN before doctest.h.
+target_precompile_headers(edem_tests PRIVATE <doctest/doctest.h> <edem/edem.hpp>)
+set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 # One ctest test per TEST_CASE, listed after each build (no re-configure for new cases).
 doctest_discover_tests(edem_tests PROPERTIES LABELS unit)
