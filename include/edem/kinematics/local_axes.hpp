@@ -53,6 +53,14 @@ struct projected_component {
   static constexpr int arity = 2;
   static constexpr const char* name =
       C == joint_component::axial ? "axial_component" : "shear_component";
+  // whole labels as literals: building them with std::string + trips a false
+  // -Warray-bounds of GCC 12 at -O2
+  static constexpr const char* direction_label = C == joint_component::axial
+                                                     ? "axial_component direction"
+                                                     : "shear_component direction";
+  static constexpr const char* offset_label = C == joint_component::axial
+                                                  ? "axial_component offset s0 [m]"
+                                                  : "shear_component offset s0 [m]";
 
   template <class S, int D>
   struct reference {
@@ -66,7 +74,9 @@ struct projected_component {
   static reference<S, D> reference_from(const std::array<vec<S, D>, 2>& x) {
     const vec<S, D> delta = x[1] - x[0];
     const S length = delta.norm();
-    require(is_finite(length) && length > S(0), std::string(name) + " node distance [m]",
+    require(is_finite(length) && length > S(0),
+            C == joint_component::axial ? "axial_component node distance [m]"
+                                        : "shear_component node distance [m]",
             length,
             "> 0 to take the member axis from the nodes; for coincident nodes give the axis "
             "with edem::local_axes::axial(axis) / shear(axis)");
@@ -86,9 +96,8 @@ struct projected_component {
     using std::abs;
     require(is_finite(ref.direction) &&
                 abs(ref.direction.squaredNorm() - S(1)) < S(64) * std::numeric_limits<S>::epsilon(),
-            std::string(name) + " direction", ref.direction, "a unit vector");
-    require(is_finite(ref.offset), std::string(name) + " offset s0 [m]", ref.offset,
-            "finite components");
+            direction_label, ref.direction, "a unit vector");
+    require(is_finite(ref.offset), offset_label, ref.offset, "finite components");
   }
 
   template <class S, int D>
