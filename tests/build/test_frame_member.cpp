@@ -4,6 +4,8 @@
 // shared and reused particles, and every bad input rejected with its value named.
 #include <doctest/doctest.h>
 
+#include "../support/expect_error.hpp"
+
 #include <edem/build/frame_member.hpp>
 #include <edem/edem.hpp>
 
@@ -19,17 +21,7 @@ using frame_model = edem::model<double, 2, edem::particle_viscous, edem::central
                                 normal, rotational>;
 using V = edem::vec<double, 2>;
 
-template <class E, class F>
-void expect_error(F&& f, std::initializer_list<const char*> fragments) {
-  try {
-    f();
-    FAIL("no exception thrown");
-  } catch (const E& e) {
-    const std::string msg = e.what();
-    CAPTURE(msg);
-    for (const char* frag : fragments) CHECK(msg.find(frag) != std::string::npos);
-  }
-}
+using edem_test::expect_error;
 
 edem::build::frame_member_spec<double> timber(V a, V b, double spacing) {
   edem::build::frame_member_spec<double> s;

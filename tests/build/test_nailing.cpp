@@ -4,6 +4,8 @@
 // CN50 nail force k s by hand, and bad positions rejected with nothing added.
 #include <doctest/doctest.h>
 
+#include "../support/expect_error.hpp"
+
 #include <edem/build/frame_member.hpp>
 #include <edem/build/nailing.hpp>
 #include <edem/build/panel.hpp>
@@ -24,17 +26,7 @@ using V = edem::vec<double, 2>;
 /// CN50 initial stiffness P1 / D1 = 0.75 kN / 0.6 mm (METHOD.md section 5, Table 1) [N/m].
 constexpr double k_cn50 = 0.75e3 / 0.6e-3;
 
-template <class E, class F>
-void expect_error(F&& f, std::initializer_list<const char*> fragments) {
-  try {
-    f();
-    FAIL("no exception thrown");
-  } catch (const E& e) {
-    const std::string msg = e.what();
-    CAPTURE(msg);
-    for (const char* frag : fragments) CHECK(msg.find(frag) != std::string::npos);
-  }
-}
+using edem_test::expect_error;
 
 edem::build::frame_member_spec<double> timber(V a, V b, const std::vector<V>& nails) {
   edem::build::frame_member_spec<double> s;

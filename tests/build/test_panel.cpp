@@ -5,6 +5,8 @@
 // with the continuum energy t (C11 exx^2/2 + C22 eyy^2/2 + C12 exx eyy + G gxy^2/2) x area.
 #include <doctest/doctest.h>
 
+#include "../support/expect_error.hpp"
+
 #include <edem/build/panel.hpp>
 #include <edem/edem.hpp>
 
@@ -19,17 +21,7 @@ using normal = edem::spring<edem::axial, edem::linear>;
 using panel_model = edem::model<double, 2, edem::no_damping, edem::central_difference, normal>;
 using V = edem::vec<double, 2>;
 
-template <class E, class F>
-void expect_error(F&& f, std::initializer_list<const char*> fragments) {
-  try {
-    f();
-    FAIL("no exception thrown");
-  } catch (const E& e) {
-    const std::string msg = e.what();
-    CAPTURE(msg);
-    for (const char* frag : fragments) CHECK(msg.find(frag) != std::string::npos);
-  }
-}
+using edem_test::expect_error;
 
 constexpr double G = 0.5e9, t = 0.009, rho = 550;  // Pa, m, kg/m^3
 

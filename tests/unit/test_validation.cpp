@@ -3,6 +3,8 @@
 // was expected; a blown-up state stops the run naming step and particle.
 #include <doctest/doctest.h>
 
+#include "../support/expect_error.hpp"
+
 #include <edem/edem.hpp>
 
 #include <limits>
@@ -19,19 +21,7 @@ using V = edem::vec<double, 2>;
 constexpr double qnan = std::numeric_limits<double>::quiet_NaN();
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-/// Runs f, expects std::invalid_argument / std::domain_error whose message contains every
-/// fragment.
-template <class E, class F>
-void expect_error(F&& f, std::initializer_list<const char*> fragments) {
-  try {
-    f();
-    FAIL("no exception thrown");
-  } catch (const E& e) {
-    const std::string msg = e.what();
-    CAPTURE(msg);
-    for (const char* frag : fragments) CHECK(msg.find(frag) != std::string::npos);
-  }
-}
+using edem_test::expect_error;
 }  // namespace
 
 TEST_CASE("bad particles are rejected with the value named") {

@@ -17,5 +17,6 @@ if(_edem_options)
   message(FATAL_ERROR "edem imposes compile options on its users: ${_edem_options}")
 endif()
 
-add_executable(edem_consumer main.cpp)
+# the same consumer program for both ways of getting edem
+add_executable(edem_consumer ${CMAKE_CURRENT_SOURCE_DIR}/../consumer.cpp)
 target_link_libraries(edem_consumer PRIVATE edem::edem)

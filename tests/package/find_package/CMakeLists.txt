@@ -5,5 +5,6 @@ project(edem_find_package_consumer LANGUAGES CXX)
 
 find_package(edem 0.1 CONFIG REQUIRED)
 
-add_executable(edem_consumer main.cpp)
+# the same consumer program for both ways of getting edem
+add_executable(edem_consumer ${CMAKE_CURRENT_SOURCE_DIR}/../consumer.cpp)
 target_link_libraries(edem_consumer PRIVATE edem::edem)
