@@ -1,23 +1,58 @@
 // SPDX-License-Identifier: MIT
-// Core update loop on the benchmark lattice (specimens/benchmark_lattice.hpp): one full
-// step per iteration (clear, bonds, angles, damping, integrate). Counters:
-// ns_per_spring (step time / springs) and springs_per_second.
+// The core update loop and its variants (bench/README.md has the figures and the command).
+//
+// The lattice is specimens/benchmark_lattice.hpp. One full step per iteration: clear,
+// springs (bonds and angles), assembly, damping, integration, finite-state check. Counters:
+// ns_per_spring (step time / springs; shown as seconds with an SI prefix) and
+// springs_per_second. Variants are template or benchmark arguments of the same code:
+//   BM_lattice_step/<n>                    double, buffered assembly, 1 thread (the default)
+//   BM_lattice_step_float/<n>              scalar float
+//   BM_lattice_step_libm_atan2/<n>         angle springs with std::atan2 instead of rational
+//   BM_lattice_step_scatter/<n>            scatter assembly (serial only)
+//   BM_lattice_step_threads/<n>/<t>        buffered assembly on t OpenMP threads
+//   BM_lattice_order/<n>/<order>           spring order 0 as built, 1 sorted, 2 shuffled
+//   BM_kernel_<spring>/158                 one spring store's kernel alone
+//   BM_damping_integration/158             damping + integration alone (per particle)
+//   BM_fracture_machinery/158/<v>          0 laws that cannot break, no observer; 1 the
+//                                          same springs declared breakable (nothing breaks)
+//                                          with a fracture recorder attached
+//   BM_shear_wall_steps                    the full shear wall of specimens/shear_wall.hpp
 #include <benchmark/benchmark.h>
 
 #include <edem/edem.hpp>
 #include <edem/specimens/benchmark_lattice.hpp>
+#include <edem/specimens/shear_wall.hpp>
+
+#include <random>
 
 namespace {
 
-template <class S>
-using lattice_model = edem::model<S, 2, edem::mass_proportional, edem::central_difference,
-                                  edem::spring<edem::axial, edem::linear>,
-                                  edem::spring<edem::angular, edem::linear>>;
+using axial_linear = edem::spring<edem::axial, edem::linear>;
+using angular_linear = edem::spring<edem::angular, edem::linear>;
+using angular_libm = edem::spring<edem::angular_libm, edem::linear>;
+using axial_breakable = edem::spring<edem::axial, edem::breakable<edem::linear>>;
+using angular_breakable = edem::spring<edem::angular, edem::breakable<edem::linear>>;
+using slip_trilinear = edem::spring<edem::slip, edem::trilinear>;
+using axial_pentalinear = edem::spring<edem::axial, edem::pentalinear>;
 
-template <class S>
-lattice_model<S> make_lattice(int n, std::size_t& springs) {
-  lattice_model<S> m(S(0.002), {S(0.001)});
-  springs = edem::specimens::build_benchmark_lattice(m, n);
+template <class S, class Normal = axial_linear, class Rotational = angular_linear>
+using lattice_model = edem::model<S, 2, edem::mass_proportional, edem::central_difference,
+                                  Normal, Rotational>;
+
+struct lattice_options {
+  int n = 16;
+  int threads = 1;
+  edem::assembly assembly = edem::assembly::buffered;
+  edem::specimens::spring_order order = edem::specimens::spring_order::as_built;
+};
+
+template <class S, class Normal = axial_linear, class Rotational = angular_linear>
+lattice_model<S, Normal, Rotational> make_lattice(const lattice_options& o, std::size_t& springs) {
+  lattice_model<S, Normal, Rotational> m(S(0.002), {S(0.001)});
+  springs = edem::specimens::build_benchmark_lattice<decltype(m), Normal, Rotational>(
+      m, o.n, 42, o.order);
+  m.set_threads(o.threads);
+  m.set_assembly(o.assembly);
   return m;
 }
 
@@ -26,42 +61,131 @@ void set_counters(benchmark::State& state, std::size_t springs) {
   state.counters["springs"] = s;
   state.counters["springs_per_second"] =
       benchmark::Counter(s, benchmark::Counter::kIsIterationInvariantRate);
-  // seconds per spring per step, shown with an SI prefix (n = nanoseconds)
   state.counters["ns_per_spring"] = benchmark::Counter(
       s, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-template <class S>
-void BM_lattice_step(benchmark::State& state) {
-  std::size_t springs = 0;
-  auto m = make_lattice<S>(static_cast<int>(state.range(0)), springs);
-  m.step();  // prepare (damping coefficients, dt check) outside the timed loop
+template <class Model, class Observer>
+void time_steps(benchmark::State& state, Model& m, std::size_t springs, Observer& observer) {
+  m.step(observer);  // prepare (damping, buffers, dt check) outside the timed loop
   for (auto _ : state) {
-    m.step();
+    m.step(observer);
     benchmark::DoNotOptimize(m.particles().x.data());
   }
   set_counters(state, springs);
 }
 
-/// One spring store's force kernel alone.
-template <class S, class Spring>
-void BM_kernel(benchmark::State& state) {
-  std::size_t springs_unused = 0;
-  auto m = make_lattice<S>(static_cast<int>(state.range(0)), springs_unused);
+template <class S, class Rotational = angular_linear>
+void BM_lattice(benchmark::State& state, lattice_options o) {
+  o.n = static_cast<int>(state.range(0));
+  std::size_t springs = 0;
+  auto m = make_lattice<S, axial_linear, Rotational>(o, springs);
+  edem::null_observer none;
+  time_steps(state, m, springs, none);
+}
+
+void BM_lattice_step(benchmark::State& state) { BM_lattice<double>(state, {}); }
+void BM_lattice_step_float(benchmark::State& state) { BM_lattice<float>(state, {}); }
+void BM_lattice_step_libm_atan2(benchmark::State& state) {
+  BM_lattice<double, angular_libm>(state, {});
+}
+void BM_lattice_step_scatter(benchmark::State& state) {
+  lattice_options o;
+  o.assembly = edem::assembly::scatter;
+  BM_lattice<double>(state, o);
+}
+void BM_lattice_step_threads(benchmark::State& state) {
+  lattice_options o;
+  o.threads = static_cast<int>(state.range(1));
+  BM_lattice<double>(state, o);
+  state.counters["threads"] = static_cast<double>(o.threads);
+}
+void BM_lattice_order(benchmark::State& state) {
+  lattice_options o;
+  o.order = static_cast<edem::specimens::spring_order>(state.range(1));
+  BM_lattice<double>(state, o);
+}
+
+/// Bookkeeping pair: identical springs, without (0) and with (1) the fracture machinery.
+void BM_fracture_machinery(benchmark::State& state) {
+  lattice_options o;
+  o.n = static_cast<int>(state.range(0));
+  std::size_t springs = 0;
+  if (state.range(1) == 0) {
+    auto m = make_lattice<double>(o, springs);
+    edem::null_observer none;
+    time_steps(state, m, springs, none);
+  } else {
+    auto m = make_lattice<double, axial_breakable, angular_breakable>(o, springs);
+    edem::fracture_recorder<double> recorder;
+    time_steps(state, m, springs, recorder);
+    if (!recorder.events.empty()) state.SkipWithError("a spring broke in the no-fracture benchmark");
+  }
+}
+
+/// One store's kernel alone (buffered compute pass) on the lattice's topology.
+template <class Model, class Spring>
+void time_kernel(benchmark::State& state, Model& m) {
+  m.evaluate_forces();  // prepares the buffers
   auto& store = m.template springs<Spring>();
   auto& p = m.particles();
+  auto& breaks = store.thread_broken[0];
   for (auto _ : state) {
-    store.template accumulate<false>(p, 0, store.size());
-    benchmark::DoNotOptimize(p.f.data());
+    store.template compute<false>(p, 0, store.size(), breaks);
+    benchmark::DoNotOptimize(store.contribution.data());
   }
   set_counters(state, store.size());
 }
 
-/// Damping + integration alone (counters per particle).
+template <class Spring>
+void BM_kernel_lattice(benchmark::State& state) {
+  lattice_options o;
+  o.n = static_cast<int>(state.range(0));
+  std::size_t springs = 0;
+  auto m = make_lattice<double, axial_linear,
+                        std::conditional_t<std::is_same_v<Spring, angular_libm>, angular_libm,
+                                           angular_linear>>(o, springs);
+  time_kernel<decltype(m), Spring>(state, m);
+}
+
+/// A nonlinear joint law on the lattice's nearest-neighbour pairs, with the nodes moved
+/// by a seeded random offset so that the springs sit on every branch of the envelope
+/// (amplitude below the fracture deformation: nothing breaks).
+template <class Spring>
+void BM_kernel_joint(benchmark::State& state) {
+  using M = edem::model<double, 2, edem::no_damping, edem::central_difference, Spring>;
+  const int n = static_cast<int>(state.range(0));
+  M m(1e-6);
+  std::mt19937 rng(7);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) m.add_particle({double(i), double(j)}, 1.0);
+  auto id = [n](int i, int j) { return static_cast<edem::index_t>(j * n + i); };
+  double amplitude = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if constexpr (std::is_same_v<Spring, slip_trilinear>) {
+        const auto p = edem::paper::cn50<double>();  // D2 15 mm, D3 25 mm
+        amplitude = 0.006;                            // slip <= 2 sqrt2 6 mm = 17 mm < D3
+        if (i + 1 < n) m.template add<Spring>({id(i, j), id(i + 1, j)}, p);
+        if (j + 1 < n) m.template add<Spring>({id(i, j), id(i, j + 1)}, p);
+      } else {
+        const auto p = edem::paper::c120<double>();  // D3 18 mm tension, D5 16 mm compression
+        amplitude = 0.004;                            // |d| <= 8 mm
+        if (i + 1 < n) m.template add<Spring>({id(i, j), id(i + 1, j)}, p);
+        if (j + 1 < n) m.template add<Spring>({id(i, j), id(i, j + 1)}, p);
+      }
+    }
+  std::uniform_real_distribution<double> offset(-amplitude, amplitude);
+  for (auto& x : m.particles().x) x += offset(rng);
+  time_kernel<M, Spring>(state, m);
+}
+
 template <class S>
 void BM_integrate(benchmark::State& state) {
-  std::size_t springs_unused = 0;
-  auto m = make_lattice<S>(static_cast<int>(state.range(0)), springs_unused);
+  lattice_options o;
+  o.n = static_cast<int>(state.range(0));
+  std::size_t springs = 0;
+  auto m = make_lattice<S>(o, springs);
   m.step();
   auto& p = m.particles();
   for (auto _ : state) {
@@ -74,13 +198,75 @@ void BM_integrate(benchmark::State& state) {
                          benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-using axial_linear = edem::spring<edem::axial, edem::linear>;
-using angular_linear = edem::spring<edem::angular, edem::linear>;
+/// Bytes the model stores per spring and per particle, buffers included: by size (the data
+/// itself) and by capacity (what the vectors hold after growing one element at a time).
+void BM_memory(benchmark::State& state) {
+  lattice_options o;
+  o.n = static_cast<int>(state.range(0));
+  std::size_t springs = 0;
+  auto m = make_lattice<double>(o, springs);
+  m.step();
+  for (auto _ : state) benchmark::DoNotOptimize(m.particles().x.data());
+  const auto measure = [&](auto bytes) {
+    const auto& p = m.particles();
+    const double particle_bytes = static_cast<double>(
+        bytes(p.x) + bytes(p.v) + bytes(p.f) + bytes(p.mass) + bytes(p.inv_mass) +
+        bytes(p.damping) + bytes(p.x0));
+    double spring_bytes = 0;
+    std::apply(
+        [&](const auto&... st) {
+          ((spring_bytes += static_cast<double>(
+                bytes(st.nodes) + bytes(st.reference) + bytes(st.params) + bytes(st.state) +
+                bytes(st.broken) + bytes(st.force) + bytes(st.dashpot) +
+                bytes(st.contribution) + bytes(st.incidence) + bytes(st.incidence_start))),
+           ...);
+        },
+        m.stores());
+    return std::pair{particle_bytes / static_cast<double>(p.size()),
+                     spring_bytes / static_cast<double>(springs)};
+  };
+  const auto by_size = measure([](const auto& v) {
+    return v.size() * sizeof(typename std::decay_t<decltype(v)>::value_type);
+  });
+  const auto by_capacity = measure([](const auto& v) {
+    return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type);
+  });
+  state.counters["bytes_per_particle"] = by_size.first;
+  state.counters["bytes_per_spring"] = by_size.second;
+  state.counters["capacity_bytes_per_particle"] = by_capacity.first;
+  state.counters["capacity_bytes_per_spring"] = by_capacity.second;
+}
+
+void BM_shear_wall_steps(benchmark::State& state) {
+  edem::specimens::shear_wall wall(edem::specimens::shear_wall_params{});
+  wall.model().set_threads(static_cast<int>(state.range(0)));
+  wall.run(nullptr, nullptr, 1);
+  for (auto _ : state) {
+    wall.run(nullptr, nullptr, 1);
+    benchmark::DoNotOptimize(wall.model().particles().x.data());
+  }
+  state.counters["steps_per_second"] =
+      benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["particles"] = static_cast<double>(wall.particle_count());
+  state.counters["threads"] = static_cast<double>(state.range(0));
+}
 
 }  // namespace
 
-BENCHMARK(BM_lattice_step<double>)->Name("BM_lattice_step")->Arg(16)->Arg(50)->Arg(158)->Arg(500);
-BENCHMARK(BM_lattice_step<float>)->Name("BM_lattice_step_float")->Arg(16)->Arg(50)->Arg(158)->Arg(500);
-BENCHMARK(BM_kernel<double, axial_linear>)->Name("BM_kernel_axial_linear")->Arg(158);
-BENCHMARK(BM_kernel<double, angular_linear>)->Name("BM_kernel_angular_linear")->Arg(158);
+BENCHMARK(BM_lattice_step)->Arg(16)->Arg(50)->Arg(158)->Arg(500);
+BENCHMARK(BM_lattice_step_float)->Arg(16)->Arg(50)->Arg(158)->Arg(500);
+BENCHMARK(BM_lattice_step_libm_atan2)->Arg(16)->Arg(50)->Arg(158)->Arg(500);
+BENCHMARK(BM_lattice_step_scatter)->Arg(16)->Arg(50)->Arg(158)->Arg(500);
+BENCHMARK(BM_lattice_step_threads)
+    ->Args({16, 2})->Args({50, 2})->Args({158, 2})->Args({500, 2})->UseRealTime();
+BENCHMARK(BM_lattice_order)->Args({158, 0})->Args({158, 1})->Args({158, 2})
+    ->Args({500, 0})->Args({500, 1})->Args({500, 2});
+BENCHMARK(BM_kernel_lattice<axial_linear>)->Name("BM_kernel_axial_linear")->Arg(158);
+BENCHMARK(BM_kernel_lattice<angular_linear>)->Name("BM_kernel_angular_linear")->Arg(158);
+BENCHMARK(BM_kernel_lattice<angular_libm>)->Name("BM_kernel_angular_libm_atan2")->Arg(158);
+BENCHMARK(BM_kernel_joint<slip_trilinear>)->Name("BM_kernel_slip_trilinear")->Arg(158);
+BENCHMARK(BM_kernel_joint<axial_pentalinear>)->Name("BM_kernel_axial_pentalinear")->Arg(158);
 BENCHMARK(BM_integrate<double>)->Name("BM_damping_integration")->Arg(158);
+BENCHMARK(BM_fracture_machinery)->Args({158, 0})->Args({158, 1});
+BENCHMARK(BM_memory)->Arg(158)->Iterations(1);
+BENCHMARK(BM_shear_wall_steps)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);

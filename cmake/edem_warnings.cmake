@@ -24,3 +24,15 @@ function(edem_target_warnings target)
     endif()
   endif()
 endfunction()
+
+# edem_target_speed(<target>)
+#
+# Code-generation flags for edem's own programs (tests, examples, benchmarks): the step's
+# kernels vectorise across springs only when sqrt need not set errno (GCC and Clang keep a
+# scalar call otherwise). -fno-math-errno changes no result, only errno. Users get the same
+# speed by adding it to their own targets (README, "Speed").
+function(edem_target_speed target)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -fno-math-errno)
+  endif()
+endfunction()

@@ -6,6 +6,7 @@ foreach(src IN LISTS edem_example_sources)
   add_executable(${stem} "${src}")
   target_link_libraries(${stem} PRIVATE edem::edem)
   edem_target_warnings(${stem})
+  edem_target_speed(${stem})
 endforeach()
 
 # `demo`: the showcase the README's demo preset runs; the shear wall once it exists.

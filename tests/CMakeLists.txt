@@ -18,13 +18,16 @@ if(EDEM_HAVE_OPENMP)
   target_link_libraries(edem_tests PRIVATE OpenMP::OpenMP_CXX)
 endif()
 edem_target_warnings(edem_tests)
+edem_target_speed(edem_tests)
 # Every test file includes Eigen, doctest and most of edem: parse them once. main.cpp is
 # left out because it must define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN before doctest.h.
 target_precompile_headers(edem_tests PRIVATE <doctest/doctest.h> <edem/edem.hpp>)
 set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 # One ctest test per TEST_CASE, listed after each build (no re-configure for new cases).
-doctest_discover_tests(edem_tests PROPERTIES LABELS unit)
+# OMP_WAIT_POLICY=PASSIVE: ctest runs tests side by side on few cores, and a spinning
+# OpenMP thread would then take the core its partner needs to reach the next barrier.
+doctest_discover_tests(edem_tests PROPERTIES LABELS unit ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 
 # ---------------------------------------------------------------- compile-time checks
 add_subdirectory(static)

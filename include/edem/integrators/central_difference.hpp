@@ -19,17 +19,24 @@ struct central_difference {
   static constexpr const char* name = "central_difference";
   /// Forces are evaluated at the start-of-step positions x(n).
   static constexpr bool forces_at_end = false;
+  static constexpr bool has_before_forces = false;  ///< before_forces does nothing
 
   template <bool Damped, class S, int D>
   static void before_forces(particle_set<S, D>&, S) {}
+  template <bool Damped, class S, int D>
+  static void before_forces(particle_set<S, D>&, S, std::size_t, std::size_t) {}
 
   template <bool Damped, class S, int D>
   static void after_forces(particle_set<S, D>& p, S dt) {
-    const std::size_t n = p.mass.size();
+    after_forces<Damped>(p, dt, 0, p.mass.size());
+  }
+  /// The same for particles [begin, end) (the model splits the particles over threads).
+  template <bool Damped, class S, int D>
+  static void after_forces(particle_set<S, D>& p, S dt, std::size_t begin, std::size_t end) {
     S* __restrict x = p.x.data();
     S* __restrict v = p.v.data();
     const S* __restrict f = p.f.data();
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = begin; i < end; ++i) {
       const S dt_m = dt * p.inv_mass[i];
       if constexpr (Damped) {
         const S a = p.damping[i] * dt_m / S(2);

@@ -28,8 +28,12 @@ struct velocity_verlet {
 
   template <bool Damped, class S, int D>
   static void before_forces(particle_set<S, D>& p, S dt) {
-    const std::size_t n = p.mass.size();
-    for (std::size_t i = 0; i < n; ++i) {
+    before_forces<Damped>(p, dt, 0, p.mass.size());
+  }
+  /// The same for particles [begin, end) (the model splits the particles over threads).
+  template <bool Damped, class S, int D>
+  static void before_forces(particle_set<S, D>& p, S dt, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
       const S h_m = dt * p.inv_mass[i] / S(2);
       for (std::size_t k = i * D; k < i * D + D; ++k) {
         if constexpr (Damped)
@@ -43,8 +47,12 @@ struct velocity_verlet {
 
   template <bool Damped, class S, int D>
   static void after_forces(particle_set<S, D>& p, S dt) {
-    const std::size_t n = p.mass.size();
-    for (std::size_t i = 0; i < n; ++i) {
+    after_forces<Damped>(p, dt, 0, p.mass.size());
+  }
+  /// The same for particles [begin, end) (the model splits the particles over threads).
+  template <bool Damped, class S, int D>
+  static void after_forces(particle_set<S, D>& p, S dt, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
       const S h_m = dt * p.inv_mass[i] / S(2);
       for (std::size_t k = i * D; k < i * D + D; ++k) {
         if constexpr (Damped)

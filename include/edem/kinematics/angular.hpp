@@ -13,6 +13,10 @@
 /// F_A = M perp(a)/|a|^2, F_C = -M perp(c)/|c|^2, F_B = -(F_A + F_C): METHOD.md's formulas.
 /// The forces have zero sum and zero moment about any point.
 ///
+/// The angle function is a policy (math/atan2.hpp): `angular` uses the branch-free
+/// `rational_atan2` (within 2 ulp of std::atan2, tested), `angular_libm` calls std::atan2.
+/// They agree to rounding; the rational one is several times cheaper in the hot loop.
+///
 /// Degenerate states: an arm of zero length makes the angle undefined; its gradient is then
 /// taken as zero (no force) instead of NaN. The wrap at d = +-pi (the member folded back
 /// onto itself relative to its rest angle) is a discontinuity of the energy: the spring
@@ -20,6 +24,7 @@
 
 #include "../concepts.hpp"
 #include "../detail/require.hpp"
+#include "../math/atan2.hpp"
 
 #include <Eigen/Core>
 
@@ -27,9 +32,11 @@
 
 namespace edem {
 
-struct angular {
+template <class Angle>
+struct basic_angular {
   static constexpr int arity = 3;
   static constexpr const char* name = "angular";
+  using angle_policy = Angle;
 
   template <class S, int D>
   struct reference {
@@ -71,18 +78,30 @@ struct angular {
   static measurement<S, D, 3> measure(const reference<S, D>& ref,
                                       const std::array<vec<S, D>, 3>& x) {
     static_assert(D == 2, "edem::angular: the rotational spring is planar (D == 2)");
-    const vec<S, D> a = x[0] - x[1];
-    const vec<S, D> c = x[2] - x[1];
-    const S cr = detail::cross2<S>(a, c);
-    const S dt = a.dot(c);
-    using std::atan2;
+    // scalar element arithmetic, not Eigen expressions: Eigen's own 2-wide SIMD on a
+    // single spring would stop the compiler from vectorising the loop across springs
+    const S a[2] = {x[0][0] - x[1][0], x[0][1] - x[1][1]};
+    const S c[2] = {x[2][0] - x[1][0], x[2][1] - x[1][1]};
+    const S cr = a[0] * c[1] - a[1] * c[0];
+    const S dt = a[0] * c[0] + a[1] * c[1];
     // angle of c relative to a, minus theta0: rotate (dot, cross) by -theta0
-    const S d = atan2(cr * ref.cos0 - dt * ref.sin0, dt * ref.cos0 + cr * ref.sin0);
-    const S aa = a.squaredNorm();
-    const S cc = c.squaredNorm();
-    const vec<S, D> ga = aa > S(0) ? vec<S, D>(-detail::perp<S>(a) / aa) : vec<S, D>::Zero();
-    const vec<S, D> gc = cc > S(0) ? vec<S, D>(detail::perp<S>(c) / cc) : vec<S, D>::Zero();
-    return {d, {ga, -(ga + gc), gc}};
+    const S d = Angle::eval(cr * ref.cos0 - dt * ref.sin0, dt * ref.cos0 + cr * ref.sin0);
+    const S aa = a[0] * a[0] + a[1] * a[1];
+    const S cc = c[0] * c[0] + c[1] * c[1];
+    // branch-free (vectorisable): the divisors are never zero, the selects give a zero
+    // gradient for an arm of zero length
+    const S inv_a = aa > S(0) ? S(1) / (aa > S(0) ? aa : S(1)) : S(0);
+    const S inv_c = cc > S(0) ? S(1) / (cc > S(0) ? cc : S(1)) : S(0);
+    // perp(v) = (-v_y, v_x); filled element by element (vectorises across springs)
+    measurement<S, D, 3> m;
+    m.deformation = d;
+    m.gradient[0][0] = a[1] * inv_a;
+    m.gradient[0][1] = -a[0] * inv_a;
+    m.gradient[2][0] = -c[1] * inv_c;
+    m.gradient[2][1] = c[0] * inv_c;
+    m.gradient[1][0] = -(m.gradient[0][0] + m.gradient[2][0]);
+    m.gradient[1][1] = -(m.gradient[0][1] + m.gradient[2][1]);
+    return m;
   }
 
   /// Small-displacement stiffness at x: k g g^T (the M d2theta/dx2 part vanishes at rest).
@@ -96,5 +115,10 @@ struct angular {
     return k * g * g.transpose();
   }
 };
+
+/// The rotational spring with the fast rational arctangent (the default).
+using angular = basic_angular<rational_atan2_policy>;
+/// The rotational spring with std::atan2 (reference variant).
+using angular_libm = basic_angular<libm_atan2>;
 
 }  // namespace edem

@@ -44,10 +44,25 @@ struct axial {
   template <class S, int D>
   static measurement<S, D, 2> measure(const reference<S, D>& ref,
                                       const std::array<vec<S, D>, 2>& x) {
-    const vec<S, D> delta = x[1] - x[0];
-    const S length = delta.norm();
-    const vec<S, D> n = length > S(0) ? vec<S, D>(delta / length) : vec<S, D>::Zero();
-    return {length - ref.length, {-n, n}};
+    // scalar element arithmetic, not Eigen expressions: Eigen's own 2-wide SIMD on a
+    // single spring would stop the compiler from vectorising the loop across springs
+    S delta[D];
+    S sq = S(0);
+    for (int k = 0; k < D; ++k) {
+      delta[k] = x[1][k] - x[0][k];
+      sq += delta[k] * delta[k];
+    }
+    using std::sqrt;
+    const S length = sqrt(sq);
+    // branch-free (vectorisable): the divisor is never zero, the select zeroes n at L = 0
+    const S inv = length > S(0) ? S(1) / (length > S(0) ? length : S(1)) : S(0);
+    measurement<S, D, 2> m;  // filled element by element: scalar stores vectorise across springs
+    m.deformation = length - ref.length;
+    for (int k = 0; k < D; ++k) {
+      m.gradient[1][k] = delta[k] * inv;
+      m.gradient[0][k] = -(delta[k] * inv);
+    }
+    return m;
   }
 
   /// Small-displacement stiffness matrix at the configuration x for generalised stiffness

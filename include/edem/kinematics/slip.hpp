@@ -44,10 +44,24 @@ struct slip {
   template <class S, int D>
   static measurement<S, D, 2> measure(const reference<S, D>& ref,
                                       const std::array<vec<S, D>, 2>& x) {
-    const vec<S, D> s = x[1] - x[0] - ref.offset;
-    const S d = s.norm();
-    const vec<S, D> n = d > S(0) ? vec<S, D>(s / d) : vec<S, D>::Zero();
-    return {d, {-n, n}};
+    // scalar element arithmetic and a select instead of a branch (vectorisable across
+    // springs, like axial.hpp)
+    S s[D];
+    S sq = S(0);
+    for (int k = 0; k < D; ++k) {
+      s[k] = x[1][k] - x[0][k] - ref.offset[k];
+      sq += s[k] * s[k];
+    }
+    using std::sqrt;
+    const S d = sqrt(sq);
+    const S inv = d > S(0) ? S(1) / (d > S(0) ? d : S(1)) : S(0);
+    measurement<S, D, 2> m;
+    m.deformation = d;
+    for (int k = 0; k < D; ++k) {
+      m.gradient[1][k] = s[k] * inv;
+      m.gradient[0][k] = -(s[k] * inv);
+    }
+    return m;
   }
 
   /// At zero slip the joint is isotropic: k [I -I; -I I].

@@ -12,6 +12,7 @@
 /// and use std::function; nothing per spring does.
 
 #include "../concepts.hpp"
+#include "../detail/parallel.hpp"
 #include "../detail/require.hpp"
 #include "events.hpp"
 #include "particles.hpp"
@@ -45,6 +46,15 @@ struct nonfinite_state : std::runtime_error {
 enum class roller_side {
   below_max,  ///< coordinate may not exceed the bound (blocks upward motion for y)
   above_min,  ///< coordinate may not fall below the bound
+};
+
+/// How spring forces become nodal forces (spring_store.hpp).
+enum class assembly {
+  /// Each spring writes its nodal forces to its own slots, then each particle sums its
+  /// slots in spring order. Runs on any number of threads with bit-identical results.
+  buffered,
+  /// Each spring adds its forces straight to the particles (serial; threads are ignored).
+  scatter,
 };
 
 namespace detail {
@@ -174,6 +184,15 @@ class model {
     m_has_gravity = !g.isZero();
   }
 
+  /// Uniform base excitation in relative coordinates: every particle receives the inertial
+  /// force -m a_g(t) [N], a_g in m/s^2 (a time function, e.g. an interpolated record).
+  /// Positions and velocities are then relative to the moving ground, so fixed supports
+  /// stay fixed and damping acts on relative velocity. An empty function removes it.
+  void set_ground_acceleration(std::function<vector(S)> a_g) {
+    m_ground = std::move(a_g);
+  }
+  [[nodiscard]] bool has_ground_acceleration() const { return static_cast<bool>(m_ground); }
+
   void set_damping(const damping_params& p) {
     Damping::validate(p);
     m_damping = p;
@@ -185,6 +204,26 @@ class model {
     m_dt = dt;
     m_dirty = true;
   }
+
+  /// Force assembly (default: buffered, which is deterministic on any thread count).
+  void set_assembly(assembly a) {
+    m_assembly = a;
+    m_dirty = true;
+  }
+  [[nodiscard]] assembly assembly_mode() const { return m_assembly; }
+
+  /// Threads for the step's parallel phases (OpenMP; 1 = serial, the default). Results
+  /// do not depend on it with assembly::buffered. Without OpenMP any value runs serially.
+  /// Models with fewer than `min_springs` springs step on one thread anyway (a fork and
+  /// two barriers per step cost more than they save on small models; see
+  /// default_parallel_min_springs).
+  void set_threads(int threads, std::size_t min_springs = default_parallel_min_springs) {
+    detail::require(threads >= 1, "thread count", threads, ">= 1");
+    m_threads = threads;
+    m_parallel_min_springs = min_springs;
+    m_dirty = true;
+  }
+  [[nodiscard]] int threads() const { return m_threads; }
 
   /// Opt out of the stable-time-step check (for experiments with the scheme itself).
   void allow_unstable_dt(bool allow = true) { m_allow_unstable_dt = allow; }
@@ -209,6 +248,23 @@ class model {
   [[nodiscard]] std::uint64_t step_count() const { return m_step; }
   [[nodiscard]] std::size_t broken_count() const { return m_broken; }
   [[nodiscard]] const damping_params& damping() const { return m_damping; }
+
+  /// The clock and fracture count of a run, for checkpoint/restart (io/checkpoint.hpp):
+  /// together with the particle arrays and the spring stores' state, broken and force
+  /// arrays it is the whole mutable state of a model (loads and prescribed motions are
+  /// functions of time, constraints are part of the build).
+  struct clock_state {
+    std::uint64_t step = 0;
+    S time = S(0);
+    std::size_t broken = 0;
+  };
+  [[nodiscard]] clock_state clock() const { return {m_step, m_time, m_broken}; }
+  void restore_clock(const clock_state& c) {
+    detail::require_finite("restored time [s]", c.time);
+    m_step = c.step;
+    m_time = c.time;
+    m_broken = c.broken;
+  }
 
   /// Upper bound on the highest natural circular frequency [rad/s] by Gershgorin's theorem
   /// on M^-1 K, K assembled from each spring's largest stiffness at the current geometry.
@@ -275,11 +331,17 @@ class model {
     constexpr bool damped = Damping::per_particle;
     const S t_forces = Integrator::forces_at_end ? m_time + m_dt : m_time;
 
-    Integrator::template before_forces<damped>(m_particles, m_dt);
+    if constexpr (integrator_moves_before_forces()) {
+      for_particle_blocks([&](std::size_t b, std::size_t e) {
+        Integrator::template before_forces<damped>(m_particles, m_dt, b, e);
+      });
+    }
     if constexpr (Integrator::forces_at_end) apply_constraints();  // x(n+1) is known here
     apply_prescribed_motion(t_forces);                // driven nodes at force time
     compute_forces(t_forces);                         // clear, springs, external loads
-    Integrator::template after_forces<damped>(m_particles, m_dt);  // damping + integrate
+    for_particle_blocks([&](std::size_t b, std::size_t e) {  // damping + integrate
+      Integrator::template after_forces<damped>(m_particles, m_dt, b, e);
+    });
     apply_constraints();                              // fixed, prescribed, rollers at t+dt
     const std::uint64_t this_step = m_step;
     const S this_time = m_time;
@@ -396,6 +458,11 @@ class model {
   /// whenever any of those changed.
   void prepare() {
     compute_damping_coefficients();
+    m_spring_total = 0;
+    for_each_store([&](auto& st) {
+      st.prepare_buffers(m_particles.mass.size(), static_cast<std::size_t>(m_threads));
+      m_spring_total += st.size();
+    });
     const S limit = stable_dt();
     if (!(m_dt <= limit) && !m_allow_unstable_dt) {
       throw std::domain_error("time step dt = " + detail::show(m_dt) +
@@ -454,20 +521,120 @@ class model {
     }
   }
 
+  /// Body force per unit mass [m/s^2] at time t: gravity minus the ground acceleration.
+  vector body_acceleration(S t) const {
+    vector g = m_has_gravity ? m_gravity : vector::Zero();
+    if (m_ground) {
+      const vector a = m_ground(t);
+      if (!detail::is_finite(a))
+        throw std::domain_error("ground acceleration at t = " + detail::show(t) + " s is " +
+                                detail::show(a) + ": expected finite components");
+      g -= a;
+    }
+    return g;
+  }
+
+  /// Clears and refills particles.f: springs, body forces, nodal loads (in that order).
   void compute_forces(S t) {
-    std::fill(m_particles.f.begin(), m_particles.f.end(), S(0));
-    for_each_store([&](auto& st) {
-      st.template accumulate<Damping::per_spring>(m_particles, 0, st.size());
-    });
+    const bool body = m_has_gravity || static_cast<bool>(m_ground);
+    const vector g = body ? body_acceleration(t) : vector::Zero();
+    if (m_assembly == assembly::scatter) {
+      std::fill(m_particles.f.begin(), m_particles.f.end(), S(0));
+      for_each_store([&](auto& st) {
+        st.template accumulate<Damping::per_spring>(m_particles, 0, st.size());
+      });
+      if (body)
+        for (std::size_t i = 0; i < m_particles.mass.size(); ++i)
+          Eigen::Map<vector>(m_particles.f.data() + i * D) += m_particles.mass[i] * g;
+    } else {
+      assemble_buffered(body, g);
+    }
     for (const auto& l : m_loads) {
       const S factor = l.factor ? l.factor(t) : S(1);
       Eigen::Map<vector>(m_particles.f.data() + m_particles.offset(l.i)) += factor * l.force;
     }
-    if (m_has_gravity) {
-      for (std::size_t i = 0; i < m_particles.mass.size(); ++i)
-        Eigen::Map<vector>(m_particles.f.data() + i * D) += m_particles.mass[i] * m_gravity;
+  }
+
+  /// Threads for this model's parallel phases: m_threads when the model is large enough
+  /// to pay for a fork and a barrier, else 1. Either way the results are the same.
+  [[nodiscard]] int active_threads() const {
+    return m_spring_total >= m_parallel_min_springs ? m_threads : 1;
+  }
+
+  /// Buffered assembly: every store's springs (blocks split statically over the threads),
+  /// then every particle's sum (blocks of particles split statically). Work is split,
+  /// never the order of a sum, so any thread count gives the same bits.
+  void assemble_buffered(bool body, const vector& g) {
+    const std::size_t n_particles = m_particles.mass.size();
+    [[maybe_unused]] const int threads = active_threads();
+    EDEM_OMP(omp parallel num_threads(threads) if (threads > 1))
+    {
+      const auto tid = static_cast<std::size_t>(detail::thread_id());
+      for_each_store([&](auto& st) {
+        const auto n = static_cast<std::ptrdiff_t>(st.size());
+        auto& breaks = st.thread_broken[tid];
+        EDEM_OMP(omp for schedule(static) nowait)
+        for (std::ptrdiff_t s = 0; s < n; s += block) {
+          const auto b = static_cast<std::size_t>(s);
+          st.template compute<Damping::per_spring>(m_particles, b,
+                                                   std::min(b + block_size, st.size()), breaks);
+        }
+      });
+      EDEM_OMP(omp barrier)
+      const auto n = static_cast<std::ptrdiff_t>(n_particles);
+      EDEM_OMP(omp for schedule(static))
+      for (std::ptrdiff_t i = 0; i < n; i += block) {
+        const auto b = static_cast<std::size_t>(i);
+        const auto e = std::min(b + block_size, n_particles);
+        std::fill(m_particles.f.begin() + static_cast<std::ptrdiff_t>(b * D),
+                  m_particles.f.begin() + static_cast<std::ptrdiff_t>(e * D), S(0));
+        for_each_store([&](auto& st) { st.gather_forces(m_particles, b, e); });
+        if (body)
+          for (std::size_t j = b; j < e; ++j)
+            for (int k = 0; k < D; ++k)
+              m_particles.f[j * D + static_cast<std::size_t>(k)] += m_particles.mass[j] * g[k];
+      }
+    }
+    for_each_store([&](auto& st) {
+      for (const auto& list : st.thread_broken)
+        if (!list.empty()) {
+          st.merge_thread_breaks();
+          break;
+        }
+    });
+  }
+
+  /// False for integrators that declare `has_before_forces = false` (nothing to do there).
+  static constexpr bool integrator_moves_before_forces() {
+    if constexpr (requires { Integrator::has_before_forces; })
+      return Integrator::has_before_forces;
+    else
+      return true;
+  }
+
+  /// Runs f(begin, end) over blocks of particles, split statically over the threads.
+  template <class F>
+  void for_particle_blocks(F&& f) {
+    const std::size_t n_particles = m_particles.mass.size();
+    const auto n = static_cast<std::ptrdiff_t>(n_particles);
+    [[maybe_unused]] const int threads = active_threads();
+    EDEM_OMP(omp parallel for schedule(static) num_threads(threads) if (threads > 1))
+    for (std::ptrdiff_t i = 0; i < n; i += block) {
+      const auto b = static_cast<std::size_t>(i);
+      f(b, std::min(b + block_size, n_particles));
     }
   }
+
+  /// Springs or particles per scheduled block (a block is the unit of work split).
+  static constexpr std::size_t block_size = 256;
+  static constexpr std::ptrdiff_t block = static_cast<std::ptrdiff_t>(block_size);
+
+ public:
+  /// Default of set_threads' min_springs: below it a fork and two barriers per step cost
+  /// more than they save (BM_lattice_step_threads, bench/README.md).
+  static constexpr std::size_t default_parallel_min_springs = 8192;
+
+ private:
 
   void apply_constraints() {
     const S t_next = m_time + m_dt;
@@ -543,7 +710,12 @@ class model {
   bool m_dirty = true;
   bool m_allow_unstable_dt = false;
   bool m_has_gravity = false;
+  assembly m_assembly = assembly::buffered;
+  int m_threads = 1;
+  std::size_t m_spring_total = 0;
+  std::size_t m_parallel_min_springs = default_parallel_min_springs;
   vector m_gravity = vector::Zero();
+  std::function<vector(S)> m_ground;
   std::vector<fixed_dof> m_fixed;
   std::vector<roller> m_rollers;
   std::vector<prescribed_dof> m_prescribed;

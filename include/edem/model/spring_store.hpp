@@ -9,11 +9,21 @@
 /// Broken springs are tombstoned (flag set, skipped) rather than erased: indices that users
 /// and observers hold stay valid for the whole run, and the loop needs no compaction pass.
 /// The cost is one predictable branch per spring.
+///
+/// Two ways to turn spring forces into nodal forces (model.hpp chooses, see `assembly`):
+/// - `accumulate`: scatter -P g straight into the particles' force array, spring by spring
+///   (serial only: two springs sharing a node would race);
+/// - `compute` + `gather`: each spring writes its nodal forces into its own slots of
+///   `contribution` (no sharing, so any split of the springs over threads is safe), then
+///   each particle sums its slots in a fixed order (the incidence list, built once per
+///   topology). The sums do not depend on the thread count: results are bit-identical on
+///   any number of threads.
 
 #include "../concepts.hpp"
 #include "../detail/require.hpp"
 #include "particles.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -48,6 +58,15 @@ struct spring_store {
   };
   std::vector<break_record> newly_broken;  ///< filled by the kernel, emptied between steps
 
+  /// Buffered assembly: nodal forces of spring s at [s * arity * D, (s + 1) * arity * D) [N].
+  std::vector<S> contribution;
+  /// Buffered assembly: the slots (s * arity + a) of particle i are
+  /// incidence[incidence_start[i] .. incidence_start[i + 1]), in increasing spring order.
+  std::vector<index_t> incidence_start;
+  std::vector<index_t> incidence;
+  /// Fracture records of each thread of the last buffered compute, merged in spring order.
+  std::vector<std::vector<break_record>> thread_broken;
+
   [[nodiscard]] std::size_t size() const { return nodes.size(); }
 
   std::size_t add(const nodes_type& n, const reference_type& ref, const params_type& p) {
@@ -66,42 +85,169 @@ struct spring_store {
   [[nodiscard]] std::array<vec<S, D>, n_nodes> gather(const std::vector<S>& flat,
                                                       std::size_t s) const {
     std::array<vec<S, D>, n_nodes> out;
-    for (std::size_t a = 0; a < n_nodes; ++a)
-      out[a] = Eigen::Map<const vec<S, D>>(flat.data() + particle_set<S, D>::offset(nodes[s][a]));
+    const S* src = flat.data();
+    for (std::size_t a = 0; a < n_nodes; ++a) {
+      // indexed element loads (not a pointer per node): the form compilers turn into SIMD
+      // gathers when they vectorise a kernel across springs
+      const std::size_t o = particle_set<S, D>::offset(nodes[s][a]);
+      for (int k = 0; k < D; ++k) out[a][k] = src[o + static_cast<std::size_t>(k)];
+    }
     return out;
   }
 
-  /// Force kernel over springs [begin, end). Adds -P dd/dx to the nodes' forces; with
-  /// `WithDashpot` P includes c * dd/dt (dd/dt = sum of gradient . velocity).
+  /// The per-spring physics shared by both assemblies: measure -> law -> P (with the
+  /// dashpot term c dd/dt when `WithDashpot`). Calls `out(a, F_a)` with the force on each
+  /// node, or records the fracture in `breaks` and returns false.
+  template <bool WithDashpot, class Out>
+  bool evaluate_one(const particle_set<S, D>& p, std::size_t s,
+                    std::vector<break_record>& breaks, Out&& out) {
+    const auto x = gather(p.x, s);
+    const auto m = Kin::template measure<S, D>(reference[s], x);
+    const law_response<S> r = Lw::evaluate(params[s], state[s], m.deformation);
+    if constexpr (Lw::can_break) {
+      if (r.broken) {
+        broken[s] = 1;
+        breaks.push_back({s, m.deformation});  // rare; force[s] keeps the last force
+        return false;
+      }
+    }
+    S P = r.force;
+    if constexpr (WithDashpot) {
+      S rate = S(0);
+      for (std::size_t a = 0; a < n_nodes; ++a)
+        rate += m.gradient[a].dot(
+            Eigen::Map<const vec<S, D>>(p.v.data() + particle_set<S, D>::offset(nodes[s][a])));
+      P += dashpot[s] * rate;
+    }
+    force[s] = P;
+    for (std::size_t a = 0; a < n_nodes; ++a) out(a, vec<S, D>(-P * m.gradient[a]));
+    return true;
+  }
+
+  /// Scatter kernel over springs [begin, end): adds -P dd/dx to the nodes' forces.
   template <bool WithDashpot>
   void accumulate(particle_set<S, D>& p, std::size_t begin, std::size_t end) {
     for (std::size_t s = begin; s < end; ++s) {
       // checked for every law, not only those that can break: a spring can also be removed
       // from outside (a frame joint whose partner component broke)
       if (broken[s]) continue;
-      const auto x = gather(p.x, s);
-      const auto m = Kin::template measure<S, D>(reference[s], x);
-      const law_response<S> r = Lw::evaluate(params[s], state[s], m.deformation);
-      if constexpr (Lw::can_break) {
-        if (r.broken) {
-          broken[s] = 1;
-          newly_broken.push_back({s, m.deformation});  // rare; force[s] keeps the last force
-          continue;
-        }
-      }
-      S P = r.force;
-      if constexpr (WithDashpot) {
-        S rate = S(0);
-        for (std::size_t a = 0; a < n_nodes; ++a)
-          rate += m.gradient[a].dot(
-              Eigen::Map<const vec<S, D>>(p.v.data() + particle_set<S, D>::offset(nodes[s][a])));
-        P += dashpot[s] * rate;
-      }
-      force[s] = P;
-      for (std::size_t a = 0; a < n_nodes; ++a)
-        Eigen::Map<vec<S, D>>(p.f.data() + particle_set<S, D>::offset(nodes[s][a])) -=
-            P * m.gradient[a];
+      evaluate_one<WithDashpot>(p, s, newly_broken, [&](std::size_t a, const vec<S, D>& F) {
+        Eigen::Map<vec<S, D>>(p.f.data() + particle_set<S, D>::offset(nodes[s][a])) += F;
+      });
     }
+  }
+
+  static constexpr std::size_t slot_size = n_nodes * static_cast<std::size_t>(D);
+
+  /// The buffered kernel's loop for laws that cannot break. Raw restrict parameters (not
+  /// members) tell the compiler that the arrays do not overlap, which it needs to
+  /// vectorise; with GCC and Clang that also takes -fno-math-errno (sqrt) and, for gathers,
+  /// a target with them (e.g. -march=x86-64-v3).
+  template <bool WithDashpot>
+  static void compute_straight(const S* __restrict xs, const S* __restrict vs,
+                               const nodes_type* __restrict node,
+                               const reference_type* __restrict ref,
+                               const params_type* __restrict par, state_type* __restrict hist,
+                               const S* __restrict damp, const std::uint8_t* __restrict dead,
+                               S* __restrict last, S* __restrict out, std::size_t begin,
+                               std::size_t end) {
+      for (std::size_t s = begin; s < end; ++s) {
+        std::array<vec<S, D>, n_nodes> x;
+        for (std::size_t a = 0; a < n_nodes; ++a) {
+          const std::size_t o = particle_set<S, D>::offset(node[s][a]);
+          for (int k = 0; k < D; ++k) x[a][k] = xs[o + static_cast<std::size_t>(k)];
+        }
+        const auto m = Kin::template measure<S, D>(ref[s], x);
+        S P = Lw::evaluate(par[s], hist[s], m.deformation).force;
+        if constexpr (WithDashpot) {
+          S rate = S(0);
+          for (std::size_t a = 0; a < n_nodes; ++a) {
+            const std::size_t o = particle_set<S, D>::offset(node[s][a]);
+            for (int k = 0; k < D; ++k)
+              rate += m.gradient[a][k] * vs[o + static_cast<std::size_t>(k)];
+          }
+          P += damp[s] * rate;
+        } else {
+          (void)vs;
+          (void)damp;
+        }
+        P = dead[s] ? S(0) : P;
+        last[s] = P;
+        S* slot = out + s * slot_size;
+        for (std::size_t a = 0; a < n_nodes; ++a)
+          for (int k = 0; k < D; ++k) slot[a * D + static_cast<std::size_t>(k)] = -P * m.gradient[a][k];
+      }
+  }
+
+  /// Buffered kernel over springs [begin, end): writes each spring's nodal forces into its
+  /// own slots (zeros for a broken spring). Safe to run on disjoint ranges concurrently;
+  /// fractures go to `breaks` (one list per thread).
+  template <bool WithDashpot>
+  void compute(const particle_set<S, D>& p, std::size_t begin, std::size_t end,
+               std::vector<break_record>& breaks) {
+    S* __restrict out = contribution.data();
+    if constexpr (!Lw::can_break) {
+      // Straight-line body (no early exit, selects instead of branches) so that the
+      // compiler can vectorise across springs. A spring of a law that cannot break is
+      // only ever broken from outside; it is evaluated like the others and its force
+      // replaced by zero.
+      compute_straight<WithDashpot>(p.x.data(), p.v.data(), nodes.data(), reference.data(),
+                                    params.data(), state.data(), dashpot.data(), broken.data(),
+                                    force.data(), out, begin, end);
+      return;
+    }
+    for (std::size_t s = begin; s < end; ++s) {
+      S* slot = out + s * slot_size;
+      const bool intact =
+          !broken[s] && evaluate_one<WithDashpot>(p, s, breaks, [&](std::size_t a, const vec<S, D>& F) {
+            for (int k = 0; k < D; ++k) slot[a * D + static_cast<std::size_t>(k)] = F[k];
+          });
+      if (!intact)
+        for (std::size_t k = 0; k < slot_size; ++k) slot[k] = S(0);
+    }
+  }
+
+  /// Buffered assembly, second pass: adds the slots of particles [begin, end) to f, each
+  /// particle's slots summed in increasing spring order.
+  void gather_forces(particle_set<S, D>& p, std::size_t begin, std::size_t end) const {
+    const S* __restrict in = contribution.data();
+    S* __restrict f = p.f.data();
+    for (std::size_t i = begin; i < end; ++i) {
+      S sum[D] = {};
+      const auto e0 = static_cast<std::size_t>(incidence_start[i]);
+      const auto e1 = static_cast<std::size_t>(incidence_start[i + 1]);
+      for (std::size_t e = e0; e < e1; ++e) {
+        const S* c = in + static_cast<std::size_t>(incidence[e]) * static_cast<std::size_t>(D);
+        for (int k = 0; k < D; ++k) sum[k] += c[k];
+      }
+      for (int k = 0; k < D; ++k) f[i * D + static_cast<std::size_t>(k)] += sum[k];
+    }
+  }
+
+  /// Builds the incidence lists and sizes the buffers (after any change of topology).
+  void prepare_buffers(std::size_t particles, std::size_t threads) {
+    contribution.assign(size() * slot_size, S(0));
+    incidence_start.assign(particles + 1, 0);
+    for (const auto& n : nodes)
+      for (const index_t i : n) ++incidence_start[static_cast<std::size_t>(i) + 1];
+    for (std::size_t i = 0; i < particles; ++i) incidence_start[i + 1] += incidence_start[i];
+    incidence.assign(static_cast<std::size_t>(incidence_start[particles]), 0);
+    std::vector<index_t> fill(incidence_start.begin(), incidence_start.end() - 1);
+    for (std::size_t s = 0; s < size(); ++s)
+      for (std::size_t a = 0; a < n_nodes; ++a)
+        incidence[static_cast<std::size_t>(fill[static_cast<std::size_t>(nodes[s][a])]++)] =
+            static_cast<index_t>(s * n_nodes + a);
+    thread_broken.resize(threads);
+  }
+
+  /// Moves the threads' fracture records into newly_broken, in increasing spring order.
+  void merge_thread_breaks() {
+    for (auto& list : thread_broken) {
+      newly_broken.insert(newly_broken.end(), list.begin(), list.end());
+      list.clear();
+    }
+    std::sort(newly_broken.begin(), newly_broken.end(),
+              [](const break_record& a, const break_record& b) { return a.spring < b.spring; });
   }
 
   /// Energy stored in intact springs (laws that state one).

@@ -13,20 +13,33 @@
 #include "../laws/linear.hpp"
 #include "../model/model.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <vector>
 
 namespace edem::specimens {
 
-/// Fills an empty model with the lattice. The model must contain
-/// spring<axial, linear> and spring<angular, linear>. Returns the number of springs.
-template <class Model>
-std::size_t build_benchmark_lattice(Model& m, int n, std::uint32_t seed = 42) {
+/// Order in which the lattice's springs are stored (a benchmark variable: it decides how
+/// scattered the kernel's reads of particle data are).
+enum class spring_order {
+  as_built,  ///< row by row, each particle's springs together (the builder's natural order)
+  sorted,    ///< each store sorted by its springs' lowest node index
+  shuffled,  ///< each store in a seeded random order (worst case for caches)
+};
+
+/// Fills an empty model with the lattice. The model must contain `Normal` (axial
+/// kinematics, a law with params {k}) and `Rotational` (angular kinematics, params {k});
+/// the defaults are spring<axial, linear> and spring<angular, linear>. Returns the number
+/// of springs.
+template <class Model, class Normal = spring<axial, linear>,
+          class Rotational = spring<angular, linear>>
+std::size_t build_benchmark_lattice(Model& m, int n, std::uint32_t seed = 42,
+                                    spring_order order = spring_order::as_built) {
   using S = typename Model::scalar;
   using V = typename Model::vector;
-  using normal = spring<axial, linear>;
-  using rotational = spring<angular, linear>;
   detail::require(n >= 3, "benchmark lattice size n", n, ">= 3");
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> jitter(-0.02, 0.02);
@@ -39,26 +52,41 @@ std::size_t build_benchmark_lattice(Model& m, int n, std::uint32_t seed = 42) {
     }
   const S k_edge = S(100), k_diag = S(50), l_edge = S(1);
   const S l_diag = static_cast<S>(std::sqrt(2.0));
-  std::size_t count = 0;
+  struct bond {
+    std::array<index_t, 2> nodes;
+    S k, length;
+  };
+  std::vector<bond> bonds;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      if (i + 1 < n) m.template add<normal>({id(i, j), id(i + 1, j)}, {k_edge}, {l_edge}), ++count;
-      if (j + 1 < n) m.template add<normal>({id(i, j), id(i, j + 1)}, {k_edge}, {l_edge}), ++count;
+      if (i + 1 < n) bonds.push_back({{id(i, j), id(i + 1, j)}, k_edge, l_edge});
+      if (j + 1 < n) bonds.push_back({{id(i, j), id(i, j + 1)}, k_edge, l_edge});
       if (i + 1 < n && j + 1 < n) {
-        m.template add<normal>({id(i, j), id(i + 1, j + 1)}, {k_diag}, {l_diag});
-        m.template add<normal>({id(i + 1, j), id(i, j + 1)}, {k_diag}, {l_diag});
-        count += 2;
+        bonds.push_back({{id(i, j), id(i + 1, j + 1)}, k_diag, l_diag});
+        bonds.push_back({{id(i + 1, j), id(i, j + 1)}, k_diag, l_diag});
       }
     }
-  const auto straight = angular::from_angle<S>(pi_v<S>);
+  std::vector<std::array<index_t, 3>> angles;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      if (i > 0 && i + 1 < n)
-        m.template add<rotational>({id(i - 1, j), id(i, j), id(i + 1, j)}, {S(10)}, straight), ++count;
-      if (j > 0 && j + 1 < n)
-        m.template add<rotational>({id(i, j - 1), id(i, j), id(i, j + 1)}, {S(10)}, straight), ++count;
+      if (i > 0 && i + 1 < n) angles.push_back({id(i - 1, j), id(i, j), id(i + 1, j)});
+      if (j > 0 && j + 1 < n) angles.push_back({id(i, j - 1), id(i, j), id(i, j + 1)});
     }
-  return count;
+  const auto lowest = [](const auto& nodes) { return *std::min_element(nodes.begin(), nodes.end()); };
+  if (order == spring_order::sorted) {
+    std::stable_sort(bonds.begin(), bonds.end(),
+                     [&](const bond& a, const bond& b) { return lowest(a.nodes) < lowest(b.nodes); });
+    std::stable_sort(angles.begin(), angles.end(),
+                     [&](const auto& a, const auto& b) { return lowest(a) < lowest(b); });
+  } else if (order == spring_order::shuffled) {
+    std::mt19937 shuffle_rng(seed + 1);
+    std::shuffle(bonds.begin(), bonds.end(), shuffle_rng);
+    std::shuffle(angles.begin(), angles.end(), shuffle_rng);
+  }
+  for (const auto& b : bonds) m.template add<Normal>(b.nodes, {b.k}, {b.length});
+  const auto straight = Rotational::kinematics::template from_angle<S>(pi_v<S>);
+  for (const auto& a : angles) m.template add<Rotational>(a, {S(10)}, straight);
+  return bonds.size() + angles.size();
 }
 
 }  // namespace edem::specimens
