@@ -35,6 +35,9 @@ namespace edem {
 template <class Angle>
 struct basic_angular {
   static constexpr int arity = 3;
+  /// The gradients sum to zero: node 1's force is minus the sum of the others' (the
+  /// buffered assembly stores one force fewer per spring).
+  static constexpr int derived_node = 1;
   static constexpr const char* name = "angular";
   using angle_policy = Angle;
 

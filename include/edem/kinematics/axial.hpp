@@ -21,6 +21,9 @@ namespace edem {
 
 struct axial {
   static constexpr int arity = 2;
+  /// The gradients sum to zero: node 1's force is minus the sum of the others' (the
+  /// buffered assembly stores one force fewer per spring).
+  static constexpr int derived_node = 1;
   static constexpr const char* name = "axial";
 
   template <class S, int D>

@@ -23,6 +23,9 @@ namespace edem {
 
 struct slip {
   static constexpr int arity = 2;
+  /// The gradients sum to zero: node 1's force is minus the sum of the others' (the
+  /// buffered assembly stores one force fewer per spring).
+  static constexpr int derived_node = 1;
   static constexpr const char* name = "slip";
 
   template <class S, int D>

@@ -137,7 +137,25 @@ struct spring_store {
     }
   }
 
-  static constexpr std::size_t slot_size = n_nodes * static_cast<std::size_t>(D);
+  /// A kinematics whose gradients sum to zero (translation invariance, so its forces sum
+  /// to zero) may name the node whose force is minus the sum of the others'
+  /// (`static constexpr int derived_node`): that node's force is then not stored but formed
+  /// in the gather, which cuts the buffer's memory traffic by 1/arity.
+  static constexpr std::size_t derived = [] {
+#ifndef EDEM_EXPERIMENT_NO_DERIVED
+    if constexpr (requires { Kin::derived_node; })
+#else
+    if constexpr (false)
+#endif
+      return static_cast<std::size_t>(Kin::derived_node);
+    else
+      return n_nodes;  // none
+  }();
+  static_assert(derived <= n_nodes, "edem kinematics: derived_node must be a node index");
+  static constexpr std::size_t stored_nodes = derived < n_nodes ? n_nodes - 1 : n_nodes;
+  static constexpr std::size_t slot_size = stored_nodes * static_cast<std::size_t>(D);
+  /// Position of node a's force among the stored ones (a != derived).
+  static constexpr std::size_t stored_position(std::size_t a) { return a < derived ? a : a - 1; }
 
   /// The buffered kernel's loop for laws that cannot break. Raw restrict parameters (not
   /// members) tell the compiler that the arrays do not overlap, which it needs to
@@ -174,8 +192,11 @@ struct spring_store {
         P = dead[s] ? S(0) : P;
         last[s] = P;
         S* slot = out + s * slot_size;
-        for (std::size_t a = 0; a < n_nodes; ++a)
-          for (int k = 0; k < D; ++k) slot[a * D + static_cast<std::size_t>(k)] = -P * m.gradient[a][k];
+        for (std::size_t a = 0; a < n_nodes; ++a) {
+          if (a == derived) continue;  // compile-time: the loop is unrolled
+          for (int k = 0; k < D; ++k)
+            slot[stored_position(a) * D + static_cast<std::size_t>(k)] = -P * m.gradient[a][k];
+        }
       }
   }
 
@@ -200,15 +221,19 @@ struct spring_store {
       S* slot = out + s * slot_size;
       const bool intact =
           !broken[s] && evaluate_one<WithDashpot>(p, s, breaks, [&](std::size_t a, const vec<S, D>& F) {
-            for (int k = 0; k < D; ++k) slot[a * D + static_cast<std::size_t>(k)] = F[k];
+            if (a == derived) return;
+            for (int k = 0; k < D; ++k)
+              slot[stored_position(a) * D + static_cast<std::size_t>(k)] = F[k];
           });
       if (!intact)
         for (std::size_t k = 0; k < slot_size; ++k) slot[k] = S(0);
     }
   }
 
-  /// Buffered assembly, second pass: adds the slots of particles [begin, end) to f, each
-  /// particle's slots summed in increasing spring order.
+  /// Buffered assembly, second pass: adds the forces of particles [begin, end) to f, each
+  /// particle's springs summed in increasing spring order. A derived node's force is
+  /// minus the sum of its spring's stored ones; the weights (1, 0 or -1) select without a
+  /// branch, and multiplying by them is exact.
   void gather_forces(particle_set<S, D>& p, std::size_t begin, std::size_t end) const {
     const S* __restrict in = contribution.data();
     S* __restrict f = p.f.data();
@@ -217,8 +242,21 @@ struct spring_store {
       const auto e0 = static_cast<std::size_t>(incidence_start[i]);
       const auto e1 = static_cast<std::size_t>(incidence_start[i + 1]);
       for (std::size_t e = e0; e < e1; ++e) {
-        const S* c = in + static_cast<std::size_t>(incidence[e]) * static_cast<std::size_t>(D);
-        for (int k = 0; k < D; ++k) sum[k] += c[k];
+        const auto entry = static_cast<std::size_t>(incidence[e]);
+        const std::size_t s = entry / n_nodes;
+        const std::size_t a = entry % n_nodes;
+        const S* c = in + s * slot_size;
+        if constexpr (derived < n_nodes) {
+          if (a == derived) {
+            for (std::size_t j = 0; j < stored_nodes; ++j)
+              for (int k = 0; k < D; ++k) sum[k] -= c[j * D + static_cast<std::size_t>(k)];
+          } else {
+            const std::size_t pos = stored_position(a);
+            for (int k = 0; k < D; ++k) sum[k] += c[pos * D + static_cast<std::size_t>(k)];
+          }
+        } else {
+          for (int k = 0; k < D; ++k) sum[k] += c[a * D + static_cast<std::size_t>(k)];
+        }
       }
       for (int k = 0; k < D; ++k) f[i * D + static_cast<std::size_t>(k)] += sum[k];
     }
@@ -226,6 +264,8 @@ struct spring_store {
 
   /// Builds the incidence lists and sizes the buffers (after any change of topology).
   void prepare_buffers(std::size_t particles, std::size_t threads) {
+    detail::require(size() < static_cast<std::size_t>(std::numeric_limits<index_t>::max()) / n_nodes,
+                    "springs in one store", size(), "fewer than (2^31 - 1) / arity");
     contribution.assign(size() * slot_size, S(0));
     incidence_start.assign(particles + 1, 0);
     for (const auto& n : nodes)
@@ -247,7 +287,10 @@ struct spring_store {
       list.clear();
     }
     std::sort(newly_broken.begin(), newly_broken.end(),
-              [](const break_record& a, const break_record& b) { return a.spring < b.spring; });
+              [](const break_record& a, const break_record& b) {
+                const std::size_t left = a.spring, right = b.spring;  // (a.spring < would parse
+                return left < right;                                 // as edem::spring<...>)
+              });
   }
 
   /// Energy stored in intact springs (laws that state one).
