@@ -341,13 +341,14 @@ class model {
     compute_forces(t_forces);                         // clear, springs, external loads
     for_particle_blocks([&](std::size_t b, std::size_t e) {  // damping + integrate
       Integrator::template after_forces<damped>(m_particles, m_dt, b, e);
+      m_block_nonfinite[b / block_size] = !all_finite(b, e);  // x is final here
     });
     apply_constraints();                              // fixed, prescribed, rollers at t+dt
     const std::uint64_t this_step = m_step;
     const S this_time = m_time;
     m_time += m_dt;
     ++m_step;
-    check_finite(this_step);
+    check_finite(this_step);                          // a non-finite position throws
     fracture_bookkeeping(observer, this_step, this_time);
     if constexpr (requires { observer.on_step(*this); }) observer.on_step(*this);
   }
@@ -458,6 +459,7 @@ class model {
   /// whenever any of those changed.
   void prepare() {
     compute_damping_coefficients();
+    m_block_nonfinite.assign((m_particles.mass.size() + block_size - 1) / block_size, 0);
     m_spring_total = 0;
     for_each_store([&](auto& st) {
       st.prepare_buffers(m_particles.mass.size(), static_cast<std::size_t>(m_threads));
@@ -660,7 +662,24 @@ class model {
     }
   }
 
+  /// True if the positions of particles [b, e) are finite.
+  [[nodiscard]] bool all_finite(std::size_t b, std::size_t e) const {
+    const S* x = m_particles.x.data();
+    for (std::size_t r = b * D; r < e * D; ++r)
+      if (!detail::is_finite(x[r])) return false;
+    return true;
+  }
+
+  /// Throws nonfinite_state naming the first particle with a non-finite position. The
+  /// integration blocks flag themselves; constrained coordinates (set after integration)
+  /// are checked here directly. The full scan runs only when something was flagged.
   void check_finite(std::uint64_t step) const {
+    bool flagged = std::any_of(m_block_nonfinite.begin(), m_block_nonfinite.end(),
+                               [](std::uint8_t f) { return f != 0; });
+    for (const auto& d : m_prescribed)
+      flagged = flagged || !detail::is_finite(
+                               m_particles.x[m_particles.offset(d.i) + static_cast<std::size_t>(d.k)]);
+    if (!flagged) return;
     const auto& x = m_particles.x;
     for (std::size_t r = 0; r < x.size(); ++r) {
       if (!detail::is_finite(x[r])) {
@@ -713,6 +732,7 @@ class model {
   assembly m_assembly = assembly::buffered;
   int m_threads = 1;
   std::size_t m_spring_total = 0;
+  std::vector<std::uint8_t> m_block_nonfinite;  ///< per particle block: a non-finite position
   std::size_t m_parallel_min_springs = default_parallel_min_springs;
   vector m_gravity = vector::Zero();
   std::function<vector(S)> m_ground;

@@ -142,11 +142,7 @@ struct spring_store {
   /// (`static constexpr int derived_node`): that node's force is then not stored but formed
   /// in the gather, which cuts the buffer's memory traffic by 1/arity.
   static constexpr std::size_t derived = [] {
-#ifndef EDEM_EXPERIMENT_NO_DERIVED
     if constexpr (requires { Kin::derived_node; })
-#else
-    if constexpr (false)
-#endif
       return static_cast<std::size_t>(Kin::derived_node);
     else
       return n_nodes;  // none
@@ -247,12 +243,11 @@ struct spring_store {
         const std::size_t a = entry % n_nodes;
         const S* c = in + s * slot_size;
         if constexpr (derived < n_nodes) {
-          if (a == derived) {
-            for (std::size_t j = 0; j < stored_nodes; ++j)
-              for (int k = 0; k < D; ++k) sum[k] -= c[j * D + static_cast<std::size_t>(k)];
-          } else {
-            const std::size_t pos = stored_position(a);
-            for (int k = 0; k < D; ++k) sum[k] += c[pos * D + static_cast<std::size_t>(k)];
+          const bool is_derived = a == derived;
+          const std::size_t pos = is_derived ? 0 : stored_position(a);
+          for (std::size_t j = 0; j < stored_nodes; ++j) {
+            const S w = is_derived ? S(-1) : (j == pos ? S(1) : S(0));
+            for (int k = 0; k < D; ++k) sum[k] += w * c[j * D + static_cast<std::size_t>(k)];
           }
         } else {
           for (int k = 0; k < D; ++k) sum[k] += c[a * D + static_cast<std::size_t>(k)];
