@@ -25,6 +25,8 @@ option(EDEM_FETCH_DEPS "Download doctest / Google Benchmark when they are not in
 option(EDEM_USE_OPENMP "Use OpenMP in edem's tests and benchmarks when it is found" ON)
 option(EDEM_NATIVE "Build the benchmarks with -march=native (not portable)" OFF)
 option(EDEM_WARNINGS_AS_ERRORS "Add -Werror to edem's own tests, examples and benchmarks" ON)
+option(EDEM_BUILD_FUZZERS "Build edem's libFuzzer targets (clang only; see fuzz/)" OFF)
+option(EDEM_SOAK "Register the long soak run (minutes) as a ctest test labelled soak" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -62,7 +64,7 @@ install(FILES
   DESTINATION ${EDEM_INSTALL_CMAKEDIR})
 
 # ---------------------------------------------------------------- our own targets
-if(EDEM_BUILD_TESTS OR EDEM_BUILD_EXAMPLES OR EDEM_BUILD_BENCHMARKS)
+if(EDEM_BUILD_TESTS OR EDEM_BUILD_EXAMPLES OR EDEM_BUILD_BENCHMARKS OR EDEM_BUILD_FUZZERS OR EDEM_SOAK)
   enable_testing()
 endif()
 if(EDEM_BUILD_TESTS)
@@ -73,4 +75,10 @@ if(EDEM_BUILD_EXAMPLES)
 endif()
 if(EDEM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(EDEM_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+if(EDEM_SOAK)
+  add_subdirectory(tests/robustness/soak)
 endif()

@@ -18,3 +18,14 @@ endif()
 if(TEST demo)
   set_tests_properties(demo PROPERTIES LABELS demo)
 endif()
+
+# A killed and resumed shear-wall run gives the same files as an unbroken one
+# (tests/robustness/example_resume.cmake). Labelled demo: it runs the example three times,
+# so it belongs with the examples' workflow, not the unit tests (nor under the sanitizers).
+if(TARGET shear_wall)
+  add_test(NAME demo.resume
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:shear_wall>
+            -DOUT=${PROJECT_BINARY_DIR}/results/resume_check
+            -P ${PROJECT_SOURCE_DIR}/tests/robustness/example_resume.cmake)
+  set_tests_properties(demo.resume PROPERTIES LABELS demo)
+endif()

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+// Fuzz target: the checkpoint loader (io/checkpoint.hpp) on arbitrary bytes, into a small
+// shear wall (all five spring stores, hysteretic and breakable law histories).
+//
+// The checksum would stop almost every mutation at the header, so the first input byte
+// selects a mode: even = the bytes as they are (header checks, length, checksum); odd = the
+// rest with the payload length and the checksum recomputed first, so the fuzzer exercises
+// the payload parser behind them.
+//
+// Contract: load succeeds, leaving a model with finite state that can take a step, or
+// throws checkpoint_error leaving the model byte-for-byte as it was. Never a crash, a hang,
+// a sanitizer report, an allocation from an unchecked count.
+#include "fuzz_common.hpp"
+
+#include <edem/io/checkpoint.hpp>
+#include <edem/specimens/shear_wall.hpp>
+
+#include <string>
+
+namespace {
+
+edem::specimens::shear_wall_params small_wall() {
+  edem::specimens::shear_wall_params p;
+  p.nail_spacing = 0.45;
+  p.cell = 0.45;
+  p.member_spacing = 0.45;
+  p.height = 0.9;
+  p.rate = 5.0;
+  return p;
+}
+
+void put_u64(std::string& s, std::size_t at, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) s[at + static_cast<std::size_t>(i)] = static_cast<char>((v >> (8 * i)) & 0xFFu);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < 1) return 0;
+  static edem::specimens::shear_wall wall(small_wall());
+  static const std::string pristine = edem::io::checkpoint_bytes(wall.model());
+  auto& m = wall.model();
+  std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
+  if ((data[0] & 1u) && bytes.size() >= edem::io::checkpoint_header_size) {
+    const std::string_view payload = std::string_view(bytes).substr(edem::io::checkpoint_header_size);
+    put_u64(bytes, 40, payload.size());
+    put_u64(bytes, 48, edem::io::ckpt_detail::fnv1a64_of(payload));
+  }
+  // every run starts from the same state, so that failures are reproducible one by one
+  edem::io::restore_checkpoint(m, pristine);
+  try {
+    (void)edem::io::restore_checkpoint(m, bytes, "fuzz");
+  } catch (const edem::io::checkpoint_error&) {
+    edem_fuzz::check(edem::io::checkpoint_bytes(m) == pristine, "a refused load changed the model");
+    return 0;
+  }
+  for (const double x : m.particles().x) edem_fuzz::check_finite(x, "loaded a non-finite position");
+  for (const double v : m.particles().v) edem_fuzz::check_finite(v, "loaded a non-finite velocity");
+  try {
+    m.step();  // a loaded state may be far from equilibrium: a clear error is acceptable
+  } catch (const edem::nonfinite_state&) {
+  }
+  return 0;
+}
