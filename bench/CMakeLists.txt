@@ -16,6 +16,7 @@ if(EDEM_NATIVE)
   target_compile_options(edem_bench PRIVATE -march=native)
 endif()
 
-# Not a measurement: just proves every benchmark runs (Google Benchmark 1.7: seconds).
-add_test(NAME bench.smoke COMMAND edem_bench --benchmark_min_time=0.01)
+# Not a measurement: just proves every benchmark runs (Google Benchmark 1.7: seconds),
+# without the n = 500 lattices (1.5e6 springs each: minutes to build in a Debug build).
+add_test(NAME bench.smoke COMMAND edem_bench --benchmark_min_time=0.01 "--benchmark_filter=-/500")
 set_tests_properties(bench.smoke PROPERTIES LABELS bench)

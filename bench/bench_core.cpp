@@ -13,9 +13,9 @@
 //   BM_lattice_order/<n>/<order>           spring order 0 as built, 1 sorted, 2 shuffled
 //   BM_kernel_<spring>/158                 one spring store's kernel alone
 //   BM_damping_integration/158             damping + integration alone (per particle)
-//   BM_fracture_machinery/158/<v>          0 laws that cannot break, no observer; 1 the
-//                                          same springs declared breakable (nothing breaks)
-//                                          with a fracture recorder attached
+//   BM_fracture_observer/158/<v>           0 no observer, 1 a fracture recorder attached
+//                                          (nothing breaks: the bookkeeping's cost)
+//   BM_lattice_step_breakable/158          every spring breakable<linear> (same forces)
 //   BM_shear_wall_steps                    the full shear wall of specimens/shear_wall.hpp
 #include <benchmark/benchmark.h>
 
@@ -106,21 +106,33 @@ void BM_lattice_order(benchmark::State& state) {
   BM_lattice<double>(state, o);
 }
 
-/// Bookkeeping pair: identical springs, without (0) and with (1) the fracture machinery.
-void BM_fracture_machinery(benchmark::State& state) {
+/// Bookkeeping pair: the same lattice stepped with no observer (0) and with a fracture
+/// recorder attached (1); nothing breaks, so the fracture bookkeeping should cost nothing.
+void BM_fracture_observer(benchmark::State& state) {
   lattice_options o;
   o.n = static_cast<int>(state.range(0));
   std::size_t springs = 0;
+  auto m = make_lattice<double>(o, springs);
   if (state.range(1) == 0) {
-    auto m = make_lattice<double>(o, springs);
     edem::null_observer none;
     time_steps(state, m, springs, none);
   } else {
-    auto m = make_lattice<double, axial_breakable, angular_breakable>(o, springs);
     edem::fracture_recorder<double> recorder;
     time_steps(state, m, springs, recorder);
     if (!recorder.events.empty()) state.SkipWithError("a spring broke in the no-fracture benchmark");
   }
+}
+
+/// The lattice with every spring declared breakable (breakable<linear>: the same forces,
+/// nothing breaks): what a law that can break costs in the kernel (it takes the general,
+/// branching loop instead of the straight-line one).
+void BM_lattice_step_breakable(benchmark::State& state) {
+  lattice_options o;
+  o.n = static_cast<int>(state.range(0));
+  std::size_t springs = 0;
+  auto m = make_lattice<double, axial_breakable, angular_breakable>(o, springs);
+  edem::null_observer none;
+  time_steps(state, m, springs, none);
 }
 
 /// One store's kernel alone (buffered compute pass) on the lattice's topology.
@@ -267,6 +279,7 @@ BENCHMARK(BM_kernel_lattice<angular_libm>)->Name("BM_kernel_angular_libm_atan2")
 BENCHMARK(BM_kernel_joint<slip_trilinear>)->Name("BM_kernel_slip_trilinear")->Arg(158);
 BENCHMARK(BM_kernel_joint<axial_pentalinear>)->Name("BM_kernel_axial_pentalinear")->Arg(158);
 BENCHMARK(BM_integrate<double>)->Name("BM_damping_integration")->Arg(158);
-BENCHMARK(BM_fracture_machinery)->Args({158, 0})->Args({158, 1});
+BENCHMARK(BM_fracture_observer)->Args({158, 0})->Args({158, 1});
+BENCHMARK(BM_lattice_step_breakable)->Arg(158);
 BENCHMARK(BM_memory)->Arg(158)->Iterations(1);
 BENCHMARK(BM_shear_wall_steps)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);

@@ -46,8 +46,8 @@ double relative_force_difference(const A& a, const B& b) {
 
 TEST_CASE("buffered assembly gives the same bits on 1 and 2 threads after 1000 lattice steps") {
   lattice<double> one(0.002, {0.001}), two(0.002, {0.001});
-  build(one, 80);  // 3.1e4 springs: above parallel_min_springs, so two threads really run
-  build(two, 80);
+  build(one, 50);  // 1.45e4 springs: above default_parallel_min_springs, so two threads run
+  build(two, 50);
   REQUIRE(one.springs<edem::spring<edem::axial, edem::linear>>().size() +
               one.springs<edem::spring<edem::angular, edem::linear>>().size() >=
           lattice<double>::default_parallel_min_springs);

@@ -175,6 +175,7 @@ class model {
     check_particle(i, "load particle index");
     detail::require(detail::is_finite(force), "nodal load [N]", force, "finite components");
     m_loads.push_back({i, force, std::move(factor)});
+    m_dirty = true;  // the buffered assembly keeps the loads sorted by particle
   }
 
   /// Gravitational acceleration [m/s^2] acting on every particle (m g).
@@ -338,11 +339,18 @@ class model {
     }
     if constexpr (Integrator::forces_at_end) apply_constraints();  // x(n+1) is known here
     apply_prescribed_motion(t_forces);                // driven nodes at force time
-    compute_forces(t_forces);                         // clear, springs, external loads
-    for_particle_blocks([&](std::size_t b, std::size_t e) {  // damping + integrate
+    const auto integrate = [&](std::size_t b, std::size_t e) {  // damping + integration
       Integrator::template after_forces<damped>(m_particles, m_dt, b, e);
       m_block_nonfinite[b / block_size] = !all_finite(b, e);  // x is final here
-    });
+    };
+    if (m_assembly == assembly::buffered) {
+      // forces (springs, body forces, loads) and, block by block as each block's forces
+      // are complete, damping + integration: one parallel region per step
+      assemble_buffered(t_forces, integrate);
+    } else {
+      compute_forces(t_forces);                       // clear, springs, external loads
+      for_particle_blocks(integrate);
+    }
     apply_constraints();                              // fixed, prescribed, rollers at t+dt
     const std::uint64_t this_step = m_step;
     const S this_time = m_time;
@@ -460,6 +468,15 @@ class model {
   void prepare() {
     compute_damping_coefficients();
     m_block_nonfinite.assign((m_particles.mass.size() + block_size - 1) / block_size, 0);
+    m_load_order.resize(m_loads.size());
+    for (std::size_t n = 0; n < m_loads.size(); ++n) m_load_order[n] = n;
+    std::stable_sort(m_load_order.begin(), m_load_order.end(), [&](std::size_t a, std::size_t b) {
+      return m_loads[a].i < m_loads[b].i;
+    });
+    m_load_particle.resize(m_loads.size());
+    for (std::size_t n = 0; n < m_loads.size(); ++n)
+      m_load_particle[n] = static_cast<std::size_t>(m_loads[m_load_order[n]].i);
+    m_load_now.assign(m_loads.size(), vector::Zero());
     m_spring_total = 0;
     for_each_store([&](auto& st) {
       st.prepare_buffers(m_particles.mass.size(), static_cast<std::size_t>(m_threads));
@@ -538,19 +555,19 @@ class model {
 
   /// Clears and refills particles.f: springs, body forces, nodal loads (in that order).
   void compute_forces(S t) {
+    if (m_assembly == assembly::buffered) {
+      assemble_buffered(t, [](std::size_t, std::size_t) {});
+      return;
+    }
     const bool body = m_has_gravity || static_cast<bool>(m_ground);
     const vector g = body ? body_acceleration(t) : vector::Zero();
-    if (m_assembly == assembly::scatter) {
-      std::fill(m_particles.f.begin(), m_particles.f.end(), S(0));
-      for_each_store([&](auto& st) {
-        st.template accumulate<Damping::per_spring>(m_particles, 0, st.size());
-      });
-      if (body)
-        for (std::size_t i = 0; i < m_particles.mass.size(); ++i)
-          Eigen::Map<vector>(m_particles.f.data() + i * D) += m_particles.mass[i] * g;
-    } else {
-      assemble_buffered(body, g);
-    }
+    std::fill(m_particles.f.begin(), m_particles.f.end(), S(0));
+    for_each_store([&](auto& st) {
+      st.template accumulate<Damping::per_spring>(m_particles, 0, st.size());
+    });
+    if (body)
+      for (std::size_t i = 0; i < m_particles.mass.size(); ++i)
+        Eigen::Map<vector>(m_particles.f.data() + i * D) += m_particles.mass[i] * g;
     for (const auto& l : m_loads) {
       const S factor = l.factor ? l.factor(t) : S(1);
       Eigen::Map<vector>(m_particles.f.data() + m_particles.offset(l.i)) += factor * l.force;
@@ -563,14 +580,33 @@ class model {
     return m_spring_total >= m_parallel_min_springs ? m_threads : 1;
   }
 
-  /// Buffered assembly: every store's springs (blocks split statically over the threads),
-  /// then every particle's sum (blocks of particles split statically). Work is split,
-  /// never the order of a sum, so any thread count gives the same bits.
-  void assemble_buffered(bool body, const vector& g) {
-    const std::size_t n_particles = m_particles.mass.size();
+  /// Runs body() on the active threads (a parallel region), or directly on one.
+  template <class Body>
+  void in_parallel(Body&& body) {
     [[maybe_unused]] const int threads = active_threads();
-    EDEM_OMP(omp parallel num_threads(threads) if (threads > 1))
-    {
+    if (threads == 1) {
+      body();
+      return;
+    }
+    EDEM_OMP(omp parallel num_threads(threads))
+    body();
+  }
+
+  /// Buffered assembly: every store's springs (blocks split statically over the threads),
+  /// then per block of particles (split statically): clear, add each store's forces in
+  /// spring order, body forces, nodal loads (in the order they were added), then
+  /// after_block(begin, end). Work is split, never the order of a sum, so any thread
+  /// count gives the same bits.
+  template <class AfterBlock>
+  void assemble_buffered(S t, AfterBlock&& after_block) {
+    const bool body = m_has_gravity || static_cast<bool>(m_ground);
+    const vector g = body ? body_acceleration(t) : vector::Zero();
+    for (std::size_t n = 0; n < m_load_order.size(); ++n) {  // user functions: outside
+      const auto& l = m_loads[m_load_order[n]];
+      m_load_now[n] = l.factor ? vector(l.factor(t) * l.force) : l.force;
+    }
+    const std::size_t n_particles = m_particles.mass.size();
+    in_parallel([&] {
       const auto tid = static_cast<std::size_t>(detail::thread_id());
       for_each_store([&](auto& st) {
         const auto n = static_cast<std::ptrdiff_t>(st.size());
@@ -588,15 +624,21 @@ class model {
       for (std::ptrdiff_t i = 0; i < n; i += block) {
         const auto b = static_cast<std::size_t>(i);
         const auto e = std::min(b + block_size, n_particles);
-        std::fill(m_particles.f.begin() + static_cast<std::ptrdiff_t>(b * D),
-                  m_particles.f.begin() + static_cast<std::ptrdiff_t>(e * D), S(0));
+        S* f = m_particles.f.data();
+        std::fill(f + b * D, f + e * D, S(0));
         for_each_store([&](auto& st) { st.gather_forces(m_particles, b, e); });
         if (body)
           for (std::size_t j = b; j < e; ++j)
-            for (int k = 0; k < D; ++k)
-              m_particles.f[j * D + static_cast<std::size_t>(k)] += m_particles.mass[j] * g[k];
+            for (int k = 0; k < D; ++k) f[j * D + static_cast<std::size_t>(k)] += m_particles.mass[j] * g[k];
+        // loads of this block: m_load_particle is sorted (stable) by particle
+        const auto first = std::lower_bound(m_load_particle.begin(), m_load_particle.end(), b);
+        for (auto it = first; it != m_load_particle.end() && *it < e; ++it) {
+          const auto n_load = static_cast<std::size_t>(it - m_load_particle.begin());
+          for (int k = 0; k < D; ++k) f[*it * D + static_cast<std::size_t>(k)] += m_load_now[n_load][k];
+        }
+        after_block(b, e);
       }
-    }
+    });
     for_each_store([&](auto& st) {
       for (const auto& list : st.thread_broken)
         if (!list.empty()) {
@@ -619,12 +661,13 @@ class model {
   void for_particle_blocks(F&& f) {
     const std::size_t n_particles = m_particles.mass.size();
     const auto n = static_cast<std::ptrdiff_t>(n_particles);
-    [[maybe_unused]] const int threads = active_threads();
-    EDEM_OMP(omp parallel for schedule(static) num_threads(threads) if (threads > 1))
-    for (std::ptrdiff_t i = 0; i < n; i += block) {
-      const auto b = static_cast<std::size_t>(i);
-      f(b, std::min(b + block_size, n_particles));
-    }
+    in_parallel([&] {
+      EDEM_OMP(omp for schedule(static))
+      for (std::ptrdiff_t i = 0; i < n; i += block) {
+        const auto b = static_cast<std::size_t>(i);
+        f(b, std::min(b + block_size, n_particles));
+      }
+    });
   }
 
   /// Springs or particles per scheduled block (a block is the unit of work split).
@@ -740,6 +783,9 @@ class model {
   std::vector<roller> m_rollers;
   std::vector<prescribed_dof> m_prescribed;
   std::vector<nodal_load> m_loads;
+  std::vector<std::size_t> m_load_order;     ///< loads sorted (stably) by particle
+  std::vector<std::size_t> m_load_particle;  ///< their particles, ascending
+  std::vector<vector> m_load_now;            ///< their forces at the current step [N]
 };
 
 }  // namespace edem
