@@ -31,3 +31,8 @@
 #include "laws/breakable.hpp"
 #include "laws/frame_joint.hpp"
 #include "params/paper.hpp"
+#include "loading/protocol.hpp"
+#include "loading/ground_motion.hpp"
+#include "loading/synthetic.hpp"
+#include "analysis/cyclic_envelope.hpp"
+#include "analysis/response_spectrum.hpp"

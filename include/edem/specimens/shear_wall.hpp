@@ -41,6 +41,17 @@
 /// first sway mode heavily: a rough estimate gives a damping ratio of order 1). `spring_dashpot` (relative velocity only, no drag) would need
 /// another model type: the policy is a template argument of model_type.
 ///
+/// **Cyclic and dynamic runs** (backward-compatible additions). `shear_wall_params::drive`
+/// replaces the constant-rate drive by any displacement history of the loading point
+/// (loading/protocol.hpp), `tie_rod_right` adds the second tie-rod for reversed loading,
+/// `loading_rod = false` removes the rod for ground-motion runs (model().
+/// set_ground_acceleration, loading/ground_motion.hpp), `top_mass` adds a storey mass on the
+/// beam. The nail law is the class template's argument (basic_shear_wall<NailLaw>): the
+/// default trilinear is nonlinear elastic on its envelope, so for cyclic loading use
+/// trilinear_with<slip_pinching> (hysteresis.hpp), which dissipates energy in every loop.
+/// For ground motion note the damping remark below: h = 0.01 over-damps the sway mode;
+/// examples/wall_earthquake.cpp uses h = 0.0003 (about 5 % of critical, measured).
+///
 /// **What is recorded.** Per sample: time, top displacement of A (m), shear angle =
 /// displacement / height (rad), load (N), loading point displacement, damping drag. Every
 /// fracture: order, step, time, A's displacement, the load, kind (nail or joint), id (index
@@ -116,6 +127,22 @@ struct shear_wall_params {
   double dt = 1e-5;        ///< s (METHOD.md); 0.9 stable_dt() is used if that is smaller
   double damping_h = 0.01; ///< -, particle viscous damping factor (see the file comment)
   double record_interval = 1e-4;  ///< m of drive between curve samples (0.1 mm)
+  // ----- cyclic and dynamic runs (additions; the defaults keep the monotonic test above)
+  /// m, displacement history of the loading point as a function of time [s] (e.g.
+  /// loading::cyclic_history::function()); empty: the monotonic drive rate * t. With a history
+  /// the run lasts `duration` s and a curve sample is taken every record_interval / rate s.
+  std::function<double(double)> drive;
+  double duration = 0;          ///< s, run length with a drive history or without the rod
+  /// Also block the upward movement of the top particle of the right column (the second
+  /// tie-rod of a reversed cyclic test, where pushing to the left lifts the right column).
+  bool tie_rod_right = false;
+  /// false: no loading rod and no loading point (ground-motion runs); load and drive read 0,
+  /// the run lasts `duration` s, a sample every record_interval / rate s.
+  bool loading_rod = true;
+  /// kg, storey mass added to the beam particles, equally to each (a storey's floor and
+  /// roof weight tributary to this wall, for ground-motion runs). It adds inertia only: no
+  /// gravity load is applied (the 2-D wall model has none), so P-delta is not modelled.
+  double top_mass = 0;
 };
 
 /// One curve sample.
@@ -154,13 +181,19 @@ struct shear_wall_joint {
 
 struct shear_wall_result;
 
-/// The wall: model, handles, and the drive.
-class shear_wall {
+/// The wall: model, handles, and the drive. The nail law is a template argument:
+/// `shear_wall` = basic_shear_wall<trilinear> is the paper's (nonlinear elastic envelope:
+/// unloading retraces it, so a cyclic run dissipates no nail energy before fracture);
+/// basic_shear_wall<trilinear_with<slip_pinching>> has the pinched slip hysteresis of
+/// laws/hysteresis.hpp on the same CN50 envelope, for reversed cyclic and earthquake runs.
+template <class NailLaw = trilinear>
+class basic_shear_wall {
  public:
   using S = double;
+  using nail_law = NailLaw;
   using normal = spring<axial, linear>;
   using rotational = spring<angular, linear>;
-  using nail_spring = spring<slip, trilinear>;
+  using nail_spring = spring<slip, NailLaw>;
   using joint_axial = spring<axial_component, pentalinear>;
   using joint_shear = spring<shear_component, breakable<linear>>;
   using model_type = edem::model<S, 2, particle_viscous, central_difference, normal, rotational,
@@ -168,12 +201,12 @@ class shear_wall {
   using joints_type = edem::frame_joints<model_type, joint_axial, joint_shear>;
   using v2 = vec<S, 2>;
 
-  explicit shear_wall(const shear_wall_params& p)
+  explicit basic_shear_wall(const shear_wall_params& p)
       : m_p(p), m_model(p.dt, {p.damping_h}), m_linker(m_model) {
     build();
   }
-  shear_wall(const shear_wall&) = delete;
-  shear_wall& operator=(const shear_wall&) = delete;
+  basic_shear_wall(const basic_shear_wall&) = delete;
+  basic_shear_wall& operator=(const basic_shear_wall&) = delete;
 
   [[nodiscard]] const shear_wall_params& params() const { return m_p; }
   [[nodiscard]] model_type& model() { return m_model; }
@@ -186,6 +219,9 @@ class shear_wall {
   [[nodiscard]] const build::frame_member<S>& sill() const { return m_sill; }
   [[nodiscard]] const build::frame_member<S>& beam() const { return m_beam; }
   [[nodiscard]] index_t node_a() const { return m_a; }
+  /// Top particle of the right column.
+  [[nodiscard]] index_t node_b() const { return m_right.last(); }
+  [[nodiscard]] bool has_loading_rod() const { return m_p.loading_rod; }
   [[nodiscard]] index_t loading_point() const { return m_load_point; }
   [[nodiscard]] std::size_t loading_spring() const { return m_rod; }
   /// s, the step used (params.dt, or 0.9 stable_dt() if that is smaller).
@@ -195,6 +231,8 @@ class shear_wall {
   [[nodiscard]] bool dt_reduced() const { return m_dt_reduced; }
   [[nodiscard]] std::uint64_t total_steps() const {
     using std::ceil;
+    if (m_p.drive || !m_p.loading_rod)
+      return static_cast<std::uint64_t>(ceil(m_p.duration / dt() - 1e-9));
     return static_cast<std::uint64_t>(ceil(m_p.max_displacement / m_p.rate / dt() - 1e-9));
   }
   [[nodiscard]] std::uint64_t steps_per_sample() const {
@@ -214,8 +252,10 @@ class shear_wall {
     s.time = m_model.time();
     s.displacement = pt.position(m_a)[0] - pt.x0[pt.offset(m_a)];
     s.angle = s.displacement / m_p.height;
-    s.load = m_model.springs<normal>().force[m_rod];
-    s.drive = pt.position(m_load_point)[0] - pt.x0[pt.offset(m_load_point)];
+    if (m_p.loading_rod) {
+      s.load = m_model.template springs<normal>().force[m_rod];
+      s.drive = pt.position(m_load_point)[0] - pt.x0[pt.offset(m_load_point)];
+    }
     double drag = 0;
     for (index_t i = 0; i < pt.size(); ++i) {
       if (i == m_load_point) continue;
@@ -228,8 +268,8 @@ class shear_wall {
   /// Drives the wall for `steps` steps (all remaining ones by default), calling
   /// on_sample every steps_per_sample() steps (and at the start) and on_failure at every
   /// nail or joint removal, in order. Returns the number of steps taken.
-  std::uint64_t run(const std::function<void(const shear_wall&, const shear_wall_sample&)>& on_sample,
-                    const std::function<void(const shear_wall&, const shear_wall_failure&)>& on_failure,
+  std::uint64_t run(const std::function<void(const basic_shear_wall&, const shear_wall_sample&)>& on_sample,
+                    const std::function<void(const basic_shear_wall&, const shear_wall_failure&)>& on_failure,
                     std::uint64_t steps = std::numeric_limits<std::uint64_t>::max()) {
     recorder rec{this, &on_failure};
     auto obs = m_linker.then(rec);
@@ -250,27 +290,27 @@ class shear_wall {
 
  private:
   struct recorder {
-    shear_wall* wall;
-    const std::function<void(const shear_wall&, const shear_wall_failure&)>* cb;
+    basic_shear_wall* wall;
+    const std::function<void(const basic_shear_wall&, const shear_wall_failure&)>* cb;
     void on_fracture(const model_type&, const fracture_event<S>& e) { wall->fracture(e, *cb); }
   };
 
   void fracture(const fracture_event<S>& e,
-                const std::function<void(const shear_wall&, const shear_wall_failure&)>& cb) {
+                const std::function<void(const basic_shear_wall&, const shear_wall_failure&)>& cb) {
     shear_wall_failure f;
-    if (e.store == model_type::store_index<nail_spring>) {
+    if (e.store == model_type::template store_index<nail_spring>) {
       f.is_nail = true;
       f.id = m_nail_of_spring.at(e.spring);
       f.x = m_nails[f.id].position[0];
       f.y = m_nails[f.id].position[1];
-    } else if (e.store == model_type::store_index<joint_axial> ||
-               e.store == model_type::store_index<joint_shear>) {
+    } else if (e.store == model_type::template store_index<joint_axial> ||
+               e.store == model_type::template store_index<joint_shear>) {
       f.is_nail = false;
       bool found = false;
       for (std::size_t j = 0; j < m_joints.size(); ++j) {
         const auto& sp = m_joints[j].springs;
-        if ((e.store == model_type::store_index<joint_axial> && sp.axial == e.spring) ||
-            (e.store == model_type::store_index<joint_shear> && sp.shear == e.spring)) {
+        if ((e.store == model_type::template store_index<joint_axial> && sp.axial == e.spring) ||
+            (e.store == model_type::template store_index<joint_shear> && sp.shear == e.spring)) {
           f.id = j;
           found = true;
         }
@@ -303,6 +343,10 @@ class shear_wall {
     require_positive("shear wall record_interval [m]", p.record_interval);
     require_positive("shear wall rod stiffness [N/m]", p.rod_stiffness);
     require_positive("shear wall rod length [m]", p.rod_length);
+    edem::detail::require_non_negative("shear wall top mass [kg]", p.top_mass);
+    if (p.drive || !p.loading_rod)
+      require_positive("shear wall duration [s] (needed with a drive history or without the rod)",
+                       p.duration);
     const v2 lo(0, 0), hi(p.width, p.height);
     const v2 br(p.width, 0), tl(0, p.height);
     m_nail_points = build::perimeter_nail_positions<S>(lo, hi, p.nail_spacing);
@@ -337,7 +381,7 @@ class shear_wall {
 
     m_nails = build::add_nails<nail_spring>(m_model, m_nail_points, edem::paper::cn50<S>(p.nail_d3),
                                             m_panel, m_sill, m_beam, m_left, m_right);
-    m_nail_of_spring.assign(m_model.springs<nail_spring>().size(), 0);
+    m_nail_of_spring.assign(m_model.template springs<nail_spring>().size(), 0);
     for (std::size_t k = 0; k < m_nails.size(); ++k) m_nail_of_spring[m_nails[k].spring] = k;
 
     // C120 clamps: i = sill/beam node, j = column end; axis from i towards the column
@@ -367,11 +411,27 @@ class shear_wall {
 
     m_a = m_left.last();
     m_model.add_roller(m_a, 1, p.height, roller_side::below_max);
-    m_load_point = m_model.add_particle(v2(p.rod_length, p.height), p.rod_point_mass);
-    m_rod = m_model.add<normal>({m_a, m_load_point}, {p.rod_stiffness});
-    m_model.fix(m_load_point, 1);
-    const S rate = p.rate;
-    m_model.prescribe(m_load_point, 0, [rate](S t) { return rate * t; });
+    if (p.tie_rod_right) m_model.add_roller(m_right.last(), 1, p.height, roller_side::below_max);
+    if (p.loading_rod) {
+      m_load_point = m_model.add_particle(v2(p.rod_length, p.height), p.rod_point_mass);
+      m_rod = m_model.template add<normal>({m_a, m_load_point}, {p.rod_stiffness});
+      m_model.fix(m_load_point, 1);
+      if (p.drive) {
+        m_model.prescribe(m_load_point, 0, p.drive);
+      } else {
+        const S rate = p.rate;
+        m_model.prescribe(m_load_point, 0, [rate](S t) { return rate * t; });
+      }
+    }
+    if (p.top_mass > 0) {
+      auto& pt = m_model.particles();
+      const S share = p.top_mass / static_cast<S>(m_beam.nodes.size());
+      for (const index_t i : m_beam.nodes) {
+        const auto k = static_cast<std::size_t>(i);
+        pt.mass[k] += share;
+        pt.inv_mass[k] = S(1) / pt.mass[k];
+      }
+    }
 
     m_stable_dt = m_model.stable_dt();
     if (m_model.dt() > m_stable_dt) {
@@ -397,6 +457,9 @@ class shear_wall {
   S m_stable_dt = 0;
   bool m_dt_reduced = false;
 };
+
+/// The paper's wall: trilinear (monotonic-envelope) nails.
+using shear_wall = basic_shear_wall<trilinear>;
 
 /// The recorded test.
 struct shear_wall_result {

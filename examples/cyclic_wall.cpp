@@ -1,0 +1,353 @@
+// SPDX-License-Identifier: MIT
+// The plywood-sheathed shear wall of examples/shear_wall.cpp under the Japanese reversed
+// cyclic protocol (loading/protocol.hpp): three cycles at 1/450, 1/300, 1/200, 1/150, 1/100,
+// 1/75, 1/50 rad, then a push to 1/15 rad, the loading point driven at a constant speed.
+//
+// Set-up changes against the monotonic test (specimens/shear_wall.hpp): a tie-rod on both
+// columns (pushing to the left lifts the right column), and by default the CN50 nails with
+// the pinched slip hysteresis (trilinear_with<slip_pinching>, laws/hysteresis.hpp) on the
+// paper's trilinear envelope, so each loop dissipates energy (`--hysteresis 0`: the paper's
+// nonlinear elastic trilinear, which dissipates only by damping and fracture).
+//
+// Rate: 10 mm/s by default, the monotonic test's (METHOD.md); the whole protocol is ~2.0 m of
+// drive, ~198 s simulated, ~2e7 steps: a few minutes. `--rate-mm-per-s 50` is 5 times
+// faster; the dynamics stay quasi-static (the wall's sway period is ~0.03 s against a
+// 0.5 s quarter cycle at the smallest amplitude), but the particle-damping drag (absolute
+// velocity, see shear_wall.hpp) grows with the rate: `drag_kN` in curve.csv shows it, and
+// the energies are split into damping and hysteretic parts. `--amplitudes N` keeps only the first N
+// amplitude steps for a short run.
+//
+// Writes to --out DIR (default results/cyclic_wall/):
+//   curve.csv      time_s, drive_mm, displacement_mm, angle_rad, load_kN, drag_kN
+//   cycles.csv     cycle, step, repetition, amplitude_mm, angle_rad, t_begin_s, t_end_s,
+//                  energy_J (loop area: integral of load dA over the cycle, the energy the
+//                  loading rod put in), energy_damping_J (integral of sum C_i |v_i|^2 dt,
+//                  what the particle dashpots took, trapezoidal over the samples),
+//                  energy_hysteretic_J (the difference: nails, joints, fracture),
+//                  peak_load_pos_kN, peak_load_neg_kN  (the push is the last row)
+//   failures.csv   order, time_s, displacement_mm, load_kN, kind, id, x_m, y_m
+//   envelope.csv   side (+1/-1), displacement_mm, load_kN: the first-cycle envelopes, signed
+//   summary.json   characteristic values of each side (negative side as positive numbers),
+//                  failure sequence, energies, run data and parameters
+//   hysteresis.svg load vs shear angle with both envelopes
+#include <edem/analysis/cyclic_envelope.hpp>
+#include <edem/detail/cli.hpp>
+#include <edem/io/atomic_file.hpp>
+#include <edem/io/csv.hpp>
+#include <edem/io/json.hpp>
+#include <edem/io/svg.hpp>
+#include <edem/laws/trilinear.hpp>
+#include <edem/loading/protocol.hpp>
+#include <edem/specimens/shear_wall.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+using edem::specimens::shear_wall_failure;
+using edem::specimens::shear_wall_params;
+using edem::specimens::shear_wall_sample;
+
+edem::io::json_object cv_json(const edem::characteristic_values& c) {
+  edem::io::json_object s;
+  s.set("Pmax_kN", c.Pmax * 1e-3).set("d_Pmax_mm", c.d_Pmax * 1e3).set("Py_kN", c.Py * 1e-3)
+      .set("dy_mm", c.dy * 1e3).set("K_kN_per_mm", c.K * 1e-6).set("Pu_kN", c.Pu * 1e-3)
+      .set("du_mm", c.du * 1e3).set("du_from", std::string(edem::to_string(c.du_from)))
+      .set("dv_mm", c.dv * 1e3).set("mu", c.mu).set("Ds", c.Ds);
+  if (c.P_1_150) s.set("P1_150_kN", *c.P_1_150 * 1e-3); else s.set_null("P1_150_kN");
+  if (c.P_1_120) s.set("P1_120_kN", *c.P_1_120 * 1e-3); else s.set_null("P1_120_kN");
+  s.set("P0_kN", c.P0 * 1e-3).set("P0_from", std::string(edem::to_string(c.P0_from)))
+      .set("wall_ratio", c.wall_ratio);
+  return s;
+}
+
+struct options {
+  shear_wall_params p;
+  edem::loading::protocol protocol;
+  bool hysteresis = true;
+};
+
+template <class Wall>
+int run_wall(const options& o, const std::filesystem::path& out) {
+  const auto& p = o.p;
+  const edem::loading::cyclic_history history(o.protocol);
+  const auto clock0 = std::chrono::steady_clock::now();
+  Wall wall(p);
+  const std::uint64_t total = wall.total_steps();
+  std::fprintf(stderr,
+               "cyclic wall: %zu particles, %zu nails (%s), protocol %s: %zu cycles + push, "
+               "%.0f mm of drive at %.1f mm/s = %.1f s, dt %.3g s, %llu steps\n",
+               wall.particle_count(), wall.nails().size(),
+               o.hysteresis ? "slip_pinching hysteresis" : "trilinear, no hysteresis",
+               o.protocol.name.c_str(), history.cycles().size() - (o.protocol.final_push > 0 ? 1 : 0),
+               history.duration() * p.rate * 1e3, p.rate * 1e3, history.duration(), wall.dt(),
+               static_cast<unsigned long long>(total));
+
+  edem::io::csv_writer curve(out / "curve.csv", {"time_s", "drive_mm", "displacement_mm",
+                                                 "angle_rad", "load_kN", "drag_kN"});
+  std::ofstream fail_csv(out / "failures.csv", std::ios::out | std::ios::trunc);
+  if (!fail_csv) throw std::runtime_error("cannot open " + (out / "failures.csv").string());
+  fail_csv << "order,time_s,displacement_mm,load_kN,kind,id,x_m,y_m\n" << std::flush;
+
+  std::vector<double> t, drv, d, ang, P, drag, dpow;
+  std::uint64_t next_progress = 0;
+  const std::uint64_t every = std::max<std::uint64_t>(1, total / 20);
+  auto on_sample = [&](const Wall& w, const shear_wall_sample& s) {
+    t.push_back(s.time);
+    drv.push_back(s.drive);
+    d.push_back(s.displacement);
+    ang.push_back(s.angle);
+    P.push_back(s.load);
+    drag.push_back(s.drag);
+    {  // power of the particle dashpots, sum C_i |v_i|^2 [W] (the driven loading point excluded)
+      const auto& pt = w.model().particles();
+      double pw = 0;
+      for (edem::index_t i = 0; i < pt.size(); ++i)
+        if (i != w.loading_point())
+          pw += pt.damping[static_cast<std::size_t>(i)] * pt.velocity(i).squaredNorm();
+      dpow.push_back(pw);
+    }
+    curve.row(s.time, s.drive * 1e3, s.displacement * 1e3, s.angle, s.load * 1e-3, s.drag * 1e-3);
+    if (s.step >= next_progress) {
+      next_progress += every;
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+      std::fprintf(stderr, "  %3.0f %%  t %7.2f s  A %8.2f mm  load %7.3f kN  failures %zu  (%.1f s)\n",
+                   100.0 * static_cast<double>(s.step) / static_cast<double>(total), s.time,
+                   s.displacement * 1e3, s.load * 1e-3, w.failures().size(), el);
+    }
+  };
+  auto on_failure = [&](const Wall&, const shear_wall_failure& f) {
+    char line[200];
+    std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%.17g,%s,%zu,%.17g,%.17g\n", f.order, f.time,
+                  f.displacement * 1e3, f.load * 1e-3, f.kind(), f.id, f.x, f.y);
+    fail_csv << line << std::flush;
+  };
+  const std::uint64_t steps = wall.run(on_sample, on_failure);
+  curve.close();
+  fail_csv.close();
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+
+  // ----- cycles and energies
+  const auto W = edem::cumulative_work(d, P);
+  const auto Wd = edem::cumulative_work(t, dpow);  // integral of power dt
+  edem::io::csv_writer cyc(out / "cycles.csv",
+                           {"cycle", "step", "repetition", "amplitude_mm", "angle_rad", "t_begin_s",
+                            "t_end_s", "energy_J", "energy_damping_J", "energy_hysteretic_J", "peak_load_pos_kN",
+                            "peak_load_neg_kN"});
+  std::vector<double> cyc_index, cyc_energy, cyc_hyst;
+  double total_energy = 0, total_hyst = 0;
+  for (std::size_t c = 0; c < history.cycles().size(); ++c) {
+    const auto& ci = history.cycles()[c];
+    const double e = edem::work_between(t, W, ci.t_begin, ci.t_end);
+    const double ed = edem::work_between(t, Wd, ci.t_begin, ci.t_end);
+    double pmax = 0, pmin = 0;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k] >= ci.t_begin && t[k] <= ci.t_end) {
+        pmax = std::max(pmax, P[k]);
+        pmin = std::min(pmin, P[k]);
+      }
+    cyc.row(static_cast<double>(c + 1), static_cast<double>(ci.step), static_cast<double>(ci.repetition),
+            ci.amplitude * 1e3, ci.amplitude / p.height, ci.t_begin, ci.t_end, e, ed, e - ed, pmax * 1e-3,
+            pmin * 1e-3);
+    if (!ci.push) {
+      cyc_index.push_back(static_cast<double>(c + 1));
+      cyc_energy.push_back(e);
+      cyc_hyst.push_back(e - ed);
+      total_energy += e;
+      total_hyst += e - ed;
+    }
+  }
+  cyc.close();
+
+  // ----- envelopes and characteristic values of each side
+  edem::wall_evaluation_options eo;
+  eo.height = p.height;
+  eo.length = p.width;
+  const auto cv = edem::evaluate_cyclic_wall(d, P, eo);
+  {
+    std::vector<std::vector<double>> cols(3);  // column-major, as write_csv_atomic wants
+    const auto add = [&](const edem::curve& c, double sign) {
+      for (std::size_t k = 0; k < c.displacement.size(); ++k) {
+        cols[0].push_back(sign);
+        cols[1].push_back(sign * c.displacement[k] * 1e3);
+        cols[2].push_back(sign * c.load[k] * 1e-3);
+      }
+    };
+    add(cv.envelope.positive, 1.0);
+    add(cv.envelope.negative, -1.0);
+    edem::io::write_csv_atomic(out / "envelope.csv", {"side", "displacement_mm", "load_kN"}, cols);
+  }
+
+  edem::io::json_object s;
+  s.set("test", "plywood-sheathed shear wall, reversed cyclic loading (Japanese protocol), "
+                "tie-rods on both columns");
+  s.set("nail_law", o.hysteresis ? "trilinear envelope + slip_pinching hysteresis (CN50)"
+                                 : "trilinear (nonlinear elastic envelope, CN50)");
+  if (cv.positive) s.set("positive", cv_json(*cv.positive));
+  else s.set("positive_error", cv.positive_error);
+  if (cv.negative) s.set("negative", cv_json(*cv.negative));
+  else s.set("negative_error", cv.negative_error);
+  s.set("negative_note", "negative side evaluated mirrored: values are magnitudes");
+  s.set("first_cycles_positive", cv.envelope.first_cycles_positive)
+      .set("first_cycles_negative", cv.envelope.first_cycles_negative);
+  s.set("energy_cycles_J", cyc_energy).set("energy_total_cycles_J", total_energy)
+      .set("energy_hysteretic_cycles_J", cyc_hyst).set("energy_hysteretic_total_J", total_hyst);
+  const auto& failures = wall.failures();
+  std::vector<edem::io::json_object> fl;
+  for (const auto& f : failures) {
+    edem::io::json_object j;
+    j.set("order", f.order).set("kind", f.kind()).set("id", f.id).set("x_m", f.x).set("y_m", f.y)
+        .set("time_s", f.time).set("displacement_mm", f.displacement * 1e3).set("load_kN", f.load * 1e-3);
+    fl.push_back(j);
+  }
+  s.set("n_failures", failures.size()).set("failures", fl);
+  std::vector<double> amps;
+  std::vector<double> cycles;
+  for (const auto& st : o.protocol.steps) {
+    amps.push_back(st.amplitude);
+    cycles.push_back(st.cycles);
+  }
+  edem::io::json_object pr;
+  pr.set("name", o.protocol.name).set("amplitudes_m", amps).set("cycles", cycles)
+      .set("rate_m_per_s", o.protocol.rate).set("final_push_m", o.protocol.final_push)
+      .set("duration_s", history.duration())
+      .set("source", "three cycles at 1/450..1/50 rad, push to 1/15 rad (HOWTEC/JHPA reversed cyclic test)");
+  s.set("protocol", pr);
+  double max_drag = 0;
+  for (const double v : drag) max_drag = std::max(max_drag, std::abs(v));
+  s.set("steps", steps).set("elapsed_s", elapsed).set("dt_s", wall.dt())
+      .set("stable_dt_s", wall.stable_dt()).set("particles", wall.particle_count())
+      .set("nails", wall.nails().size()).set("max_damping_drag_kN", max_drag * 1e-3)
+      .set("samples", t.size());
+  edem::io::json_object par;
+  par.set("width_m", p.width).set("height_m", p.height).set("cell_m", p.cell)
+      .set("member_spacing_m", p.member_spacing).set("nail_spacing_m", p.nail_spacing)
+      .set("nail_d3_m", p.nail_d3).set("damping_h", p.damping_h).set("rate_m_per_s", p.rate)
+      .set("record_interval_m", p.record_interval).set("rod_stiffness_N_per_m", p.rod_stiffness);
+  s.set("parameters", par);
+  s.save(out / "summary.json");
+
+  // ----- plot
+  {
+    std::vector<double> P_kN;
+    for (const double v : P) P_kN.push_back(v * 1e-3);
+    edem::io::svg_plot plot("Shear wall, reversed cyclic loading (Japanese protocol)",
+                            "shear deformation angle [rad]", "load [kN]");
+    plot.add_series("simulation", ang, P_kN, {.colour = "#0072b2", .line_width = 1.0});
+    std::vector<double> ex, ey;
+    for (std::size_t k = 0; k < cv.envelope.positive.displacement.size(); ++k) {
+      ex.push_back(cv.envelope.positive.displacement[k] / p.height);
+      ey.push_back(cv.envelope.positive.load[k] * 1e-3);
+    }
+    plot.add_series("first-cycle envelope (+)", ex, ey, {.colour = "#d55e00", .line_width = 2.5});
+    ex.clear();
+    ey.clear();
+    for (std::size_t k = 0; k < cv.envelope.negative.displacement.size(); ++k) {
+      ex.push_back(-cv.envelope.negative.displacement[k] / p.height);
+      ey.push_back(-cv.envelope.negative.load[k] * 1e-3);
+    }
+    plot.add_series("first-cycle envelope (-)", ex, ey, {.colour = "#009e73", .line_width = 2.5});
+    if (cv.positive) plot.annotate(cv.positive->gamma_Pmax, cv.positive->Pmax * 1e-3, "Pmax+", "#d55e00");
+    if (cv.negative) plot.annotate(-cv.negative->gamma_Pmax, -cv.negative->Pmax * 1e-3, "Pmax-", "#009e73");
+    for (const auto& f : failures) plot.annotate(f.displacement / p.height, f.load * 1e-3, "", "#e69f00");
+    plot.set_legend(edem::io::legend_position::bottom_right);
+    plot.save(out / "hysteresis.svg");
+  }
+
+  std::printf("cyclic wall: %llu steps, %.1f s wall-clock; %zu failures; %zu cycles: input %.1f J, "
+              "of which hysteretic %.1f J (the rest particle damping)\n",
+              static_cast<unsigned long long>(steps), elapsed, failures.size(), cyc_energy.size(),
+              total_energy, total_hyst);
+  const auto show = [&](const char* side, const std::optional<edem::characteristic_values>& c,
+                        const std::string& err) {
+    if (c)
+      std::printf("  %s side: Pmax %.3f kN at %.1f mm, Py %.3f kN, Pu %.3f kN, mu %.2f, Ds %.3f, P0 %.3f kN\n",
+                  side, c->Pmax * 1e-3, c->d_Pmax * 1e3, c->Py * 1e-3, c->Pu * 1e-3, c->mu, c->Ds, c->P0 * 1e-3);
+    else
+      std::printf("  %s side: not evaluated: %s\n", side, err.c_str());
+  };
+  show("positive", cv.positive, cv.positive_error);
+  show("negative", cv.negative, cv.negative_error);
+  std::printf("  wrote %s/{curve.csv, cycles.csv, failures.csv, envelope.csv, summary.json, hysteresis.svg}\n",
+              out.string().c_str());
+  return 0;
+}
+
+int run(int argc, char** argv) {
+  shear_wall_params p;
+  double d3_mm = p.nail_d3 * 1e3, cell_mm = p.cell * 1e3, spacing_mm = p.member_spacing * 1e3;
+  double nail_mm = p.nail_spacing * 1e3, rate_mm = p.rate * 1e3, record_mm = p.record_interval * 1e3;
+  double final_inv = 15;
+  int amplitudes = 7, cycles = 3, hysteresis = 1;
+  edem::detail::cli cli("cyclic_wall",
+                        "Plywood-sheathed shear wall under the Japanese reversed cyclic protocol:\n"
+                        "hysteresis curve, first-cycle envelopes and characteristic values of\n"
+                        "each side, energy per cycle, failure sequence.",
+                        "results/cyclic_wall");
+  cli.option("rate-mm-per-s", rate_mm, "drive speed of the loading point [mm/s]")
+      .option("amplitudes", amplitudes, "number of amplitude steps kept, 1..7 (1/450 .. 1/50 rad)")
+      .option("cycles", cycles, "cycles per amplitude")
+      .option("final-angle-inv", final_inv, "final push to 1/N rad (0: no push)")
+      .option("hysteresis", hysteresis, "1: slip_pinching nails, 0: trilinear (no hysteresis)")
+      .option("h", p.damping_h, "particle viscous damping factor h [-]")
+      .option("d3-mm", d3_mm, "CN50 nail fracture slip D3 [mm]")
+      .option("cell-mm", cell_mm, "panel lattice cell size (largest side) [mm]")
+      .option("spacing-mm", spacing_mm, "frame particle spacing (largest) [mm]")
+      .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]")
+      .option("record-mm", record_mm, "drive between curve samples [mm]");
+  if (!cli.parse(argc, argv)) return 0;
+  if (amplitudes < 1 || amplitudes > 7)
+    throw std::invalid_argument("option '--amplitudes': expected 1..7, got " + std::to_string(amplitudes));
+  if (!(final_inv == 0 || final_inv >= 1))
+    throw std::invalid_argument("option '--final-angle-inv': expected 0 or >= 1");
+  if (hysteresis != 0 && hysteresis != 1)
+    throw std::invalid_argument("option '--hysteresis': expected 0 or 1");
+  p.nail_d3 = d3_mm * 1e-3;
+  p.cell = cell_mm * 1e-3;
+  p.member_spacing = spacing_mm * 1e-3;
+  p.nail_spacing = nail_mm * 1e-3;
+  p.rate = rate_mm * 1e-3;
+  p.record_interval = record_mm * 1e-3;
+  p.tie_rod_right = true;
+
+  options o;
+  o.protocol = edem::loading::japanese_reversed_cyclic(p.height, p.rate,
+                                                       final_inv > 0 ? 1.0 / final_inv : 0.0);
+  o.protocol.steps.resize(static_cast<std::size_t>(amplitudes));
+  for (auto& st : o.protocol.steps) st.cycles = cycles;
+  edem::loading::validate(o.protocol);
+  const edem::loading::cyclic_history history(o.protocol);
+  p.drive = history.function();
+  p.duration = history.duration();
+  o.p = p;
+  o.hysteresis = hysteresis == 1;
+
+  const auto out = cli.out();
+  edem::io::ensure_directory(out);
+  if (o.hysteresis)
+    return run_wall<edem::specimens::basic_shear_wall<edem::trilinear_with<edem::slip_pinching>>>(o, out);
+  return run_wall<edem::specimens::shear_wall>(o, out);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "cyclic_wall: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cyclic_wall: error: %s\n", e.what());
+    return 1;
+  }
+}

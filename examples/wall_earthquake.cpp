@@ -1,0 +1,361 @@
+// SPDX-License-Identifier: MIT
+// The shear wall of examples/shear_wall.cpp carrying a storey mass, shaken at its base by a
+// ground-motion record (uniform base excitation in relative coordinates,
+// loading/ground_motion.hpp): top drift history, failure sequence, collapse.
+//
+//   wall_earthquake [RECORD --format at2|knet|jma|plain [--units U] [--component ns|ew|ud]]
+//                   [--pga-g A] [--top-mass-kg M] [--h H] [--quiet-s T] [--out DIR] ...
+//
+// Without RECORD: a synthetic record (filtered noise, seed 1, 20 s). --pga-g defaults to
+// 1.2 g (applied to a file record too; 0 keeps a file's own scale): chosen so that the demo
+// shows the first nail failures (at 0.8 g the default wall peaks at 1/30 rad and nothing
+// fails; at 1.2 g a sill-corner nail fails at 3.2 s and the peak drift is 1/17 rad).
+//
+// Model (specimens/shear_wall.hpp): the loading rod is removed, tie-rods (hold-downs) on
+// both columns, the CN50 nails with the pinched slip hysteresis (trilinear_with<
+// slip_pinching>) since the wall is loaded both ways, and a storey mass `--top-mass-kg`
+// (default 2000 kg) spread evenly over the beam particles. 2000 kg is an assumption for the
+// demo: the seismic mass tributary to one 0.9 m wall segment of a light timber storey
+// (about 10 m2 of floor and roof at ~2 kN/m2 seismic weight). Only the horizontal record
+// is applied; no gravity load (no P-delta: the 2-D wall model carries none). Particle
+// viscous damping acts on the relative velocity (relative coordinates).
+//
+// Damping: the default h = 0.0003, not the quasi-static tests' 0.01. particle_viscous takes
+// each particle's k as the sum of its (large, local) spring stiffnesses, so the damping ratio
+// of the wall's sway mode is some hundred times h: measured from the free vibration after a
+// one-cycle sine pulse (0.1 g, sway amplitude ~1/275 rad, period 0.46 s with 2000 kg), the
+// logarithmic decrement gives 5.1 % of critical at h = 0.0003, 2.3 % at h = 0.0001, and the
+// mode is over-damped (no oscillation) at h = 0.01. 5 % is the usual design value; the
+// nails' hysteresis adds to it at larger amplitudes.
+//
+// Collapse criterion (documented choice): the wall is reported collapsed when its peak top
+// drift angle |drift| / height reaches `--collapse-angle` (default 1/10 rad, a common collapse
+// limit of shaking-table studies of Japanese timber houses; the evaluation limit of the
+// static test is 1/15 rad) or when every nail has failed. The run stops early at
+// 2 x collapse-angle (the model without P-delta means nothing further). Residual drift: the
+// mean drift over the last second of the run (the record is followed by `--quiet-s` s of
+// zero acceleration, default 5 s, so the wall settles).
+//
+// Writes to --out DIR (default results/wall_earthquake/):
+//   drift.csv      time_s, ground_accel_m_per_s2, drift_mm, drift_angle_rad (A = top of the
+//                  left column, relative to the ground)
+//   failures.csv   order, time_s, drift_mm, kind, id, x_m, y_m
+//   summary.json   peak drift, residual drift, time of first failure, collapsed, criterion,
+//                  record, run data
+//   drift.svg      drift angle and (scaled) ground acceleration against time
+//   wall.pvd + vtk/wall_*.vtp  snapshots every --vtk-every steps (0: none)
+#include <edem/detail/cli.hpp>
+#include <edem/io/atomic_file.hpp>
+#include <edem/io/csv.hpp>
+#include <edem/io/ground_motion.hpp>
+#include <edem/io/json.hpp>
+#include <edem/io/svg.hpp>
+#include <edem/io/vtk.hpp>
+#include <edem/laws/trilinear.hpp>
+#include <edem/loading/ground_motion.hpp>
+#include <edem/loading/synthetic.hpp>
+#include <edem/specimens/shear_wall.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace ld = edem::loading;
+namespace eio = edem::io;
+using wall_type = edem::specimens::basic_shear_wall<edem::trilinear_with<edem::slip_pinching>>;
+using edem::specimens::shear_wall_failure;
+using edem::specimens::shear_wall_params;
+using edem::specimens::shear_wall_sample;
+
+void write_vtk(const wall_type& w, const std::filesystem::path& file) {
+  const auto& m = w.model();
+  const auto& pt = m.particles();
+  std::vector<std::array<std::size_t, 2>> lines;
+  std::vector<int> kind, broken;
+  std::vector<double> force;
+  auto add_store = [&](const auto& st, int k) {
+    for (std::size_t s = 0; s < st.size(); ++s) {
+      lines.push_back({static_cast<std::size_t>(st.nodes[s][0]), static_cast<std::size_t>(st.nodes[s][1])});
+      kind.push_back(k);
+      broken.push_back(st.broken[s] ? 1 : 0);
+      force.push_back(st.force[s]);
+    }
+  };
+  add_store(m.springs<wall_type::normal>(), 0);
+  add_store(m.springs<wall_type::nail_spring>(), 1);
+  add_store(m.springs<wall_type::joint_axial>(), 2);
+  add_store(m.springs<wall_type::joint_shear>(), 3);
+  std::vector<double> disp(pt.x.size());
+  for (std::size_t r = 0; r < pt.x.size(); ++r) disp[r] = pt.x[r] - pt.x0[r];
+  eio::vtk_polydata vtp(pt.x, 2);
+  vtp.set_lines(lines);
+  vtp.add_point_vectors("displacement", disp, 2);
+  vtp.add_line_ints("spring_kind", kind);  // 0 member/panel, 1 nail, 2 joint axial, 3 joint shear
+  vtp.add_line_ints("broken", broken);
+  vtp.add_line_scalars("force", force);
+  vtp.save(file);
+}
+
+struct record_options {
+  std::optional<std::filesystem::path> record;
+  std::optional<eio::record_format> format;
+  std::optional<ld::accel_unit> unit;
+  eio::jma_component component = eio::jma_component::ns;
+};
+
+/// Takes RECORD and the string options out of argv (cli.hpp handles only numeric ones).
+std::vector<char*> split_args(int argc, char** argv, record_options& r) {
+  std::vector<char*> rest{argv[0]};
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    const auto value = [&]() -> std::string {
+      if (k + 1 >= argc) throw std::invalid_argument("option '" + a + "' needs a value");
+      return argv[++k];
+    };
+    if (a == "--format") r.format = eio::parse_record_format(value());
+    else if (a == "--units") r.unit = ld::parse_accel_unit(value());
+    else if (a == "--component") {
+      const std::string v = value();
+      if (v == "ns" || v == "NS") r.component = eio::jma_component::ns;
+      else if (v == "ew" || v == "EW") r.component = eio::jma_component::ew;
+      else if (v == "ud" || v == "UD") r.component = eio::jma_component::ud;
+      else throw std::invalid_argument("option '--component': '" + v + "': expected ns, ew or ud");
+    } else if (a.rfind("--", 0) != 0 && a != "-h") {
+      if (r.record) throw std::invalid_argument("a second record '" + a + "': expected one RECORD");
+      r.record = a;
+    } else {
+      rest.push_back(argv[k]);
+      if (a.find('=') == std::string::npos && a != "--help" && a != "-h" && k + 1 < argc)
+        rest.push_back(argv[++k]);  // its value, checked by cli
+    }
+  }
+  return rest;
+}
+
+int run(int argc, char** argv) {
+  record_options ro;
+  auto args = split_args(argc, argv, ro);
+  shear_wall_params p;
+  double pga_g = 1.2, quiet = 5.0, collapse_inv = 10.0, sample_ms = 5.0;
+  double top_mass = 2000.0, d3_mm = p.nail_d3 * 1e3, noise_s = 20.0;
+  p.damping_h = 0.0003;  // ~5 % of critical in the sway mode (see the file comment)
+  int vtk_every = 100000, seed = 1;
+  edem::detail::cli cli("wall_earthquake",
+                        "Shear wall with a storey mass under a ground-motion record (relative\n"
+                        "coordinates, uniform base excitation). Positional RECORD and\n"
+                        "--format at2|knet|jma|plain, --units g|gal|m/s^2, --component ns|ew|ud\n"
+                        "select a record file; without RECORD a synthetic filtered-noise record.",
+                        "results/wall_earthquake");
+  cli.option("pga-g", pga_g, "scale the record to this PGA [g] (0: as read)")
+      .option("top-mass-kg", top_mass, "storey mass on the beam [kg]")
+      .option("h", p.damping_h, "particle viscous damping factor h [-]")
+      .option("quiet-s", quiet, "zero acceleration appended after the record [s]")
+      .option("collapse-angle-inv", collapse_inv, "collapse at drift angle 1/N rad")
+      .option("sample-ms", sample_ms, "drift sampling interval [ms]")
+      .option("d3-mm", d3_mm, "CN50 nail fracture slip D3 [mm]")
+      .option("noise-s", noise_s, "duration of the synthetic record [s]")
+      .option("seed", seed, "seed of the synthetic record")
+      .option("vtk-every", vtk_every, "VTK snapshot every N steps (0: none)");
+  if (!cli.parse(static_cast<int>(args.size()), args.data())) return 0;
+  if (!(quiet >= 0 && collapse_inv >= 1 && sample_ms > 0 && top_mass >= 0 && pga_g >= 0 && vtk_every >= 0))
+    throw std::invalid_argument("options: expected quiet-s >= 0, collapse-angle-inv >= 1, sample-ms > 0, "
+                                "top-mass-kg >= 0, pga-g >= 0, vtk-every >= 0");
+
+  ld::ground_motion g;
+  if (ro.record) {
+    if (!ro.format) throw std::invalid_argument("a RECORD needs --format (at2, knet, jma or plain)");
+    g = eio::read_ground_motion(*ro.record, *ro.format, ro.unit, ro.component);
+  } else {
+    g = ld::filtered_noise(0.3 * ld::standard_gravity, noise_s, 0.01, static_cast<std::uint64_t>(seed));
+  }
+  if (pga_g > 0) g = ld::scaled_to_pga(std::move(g), pga_g * ld::standard_gravity);
+  const double t_record_end = g.time.back();
+
+  p.nail_d3 = d3_mm * 1e-3;
+  p.loading_rod = false;
+  p.tie_rod_right = true;
+  p.top_mass = top_mass;
+  p.duration = t_record_end + quiet;
+  p.rate = 1.0;  // samples every record_interval / rate seconds
+  p.record_interval = sample_ms * 1e-3;
+  const auto out = cli.out();
+  eio::ensure_directory(out);
+  const auto clock0 = std::chrono::steady_clock::now();
+
+  wall_type wall(p);
+  const auto ag = ld::acceleration_function(g);
+  wall.model().set_ground_acceleration([ag](double t) { return edem::vec<double, 2>(ag(t), 0.0); });
+  const std::uint64_t total = wall.total_steps();
+  const double H = p.height, collapse = 1.0 / collapse_inv;
+  std::fprintf(stderr,
+               "wall earthquake: %s, %zu samples, PGA %.3f g, %.1f s + %.1f s quiet; storey mass %.0f kg; "
+               "%zu particles, dt %.3g s, %llu steps\n",
+               g.name.c_str(), g.time.size(), ld::pga(g) / ld::standard_gravity, ld::duration(g), quiet,
+               top_mass, wall.particle_count(), wall.dt(), static_cast<unsigned long long>(total));
+
+  eio::csv_writer drift_csv(out / "drift.csv", {"time_s", "ground_accel_m_per_s2", "drift_mm", "drift_angle_rad"});
+  std::ofstream fail_csv(out / "failures.csv", std::ios::out | std::ios::trunc);
+  if (!fail_csv) throw std::runtime_error("cannot open " + (out / "failures.csv").string());
+  fail_csv << "order,time_s,drift_mm,kind,id,x_m,y_m\n" << std::flush;
+  const auto vtk_dir = out / "vtk";
+  std::optional<eio::pvd_collection> pvd;
+  if (vtk_every > 0) {
+    eio::ensure_directory(vtk_dir);
+    pvd.emplace(out / "wall.pvd");
+  }
+  int snapshot = 0;
+  std::uint64_t next_vtk = 0, last_snap = std::numeric_limits<std::uint64_t>::max();
+  auto snap = [&](const wall_type& w) {
+    char name[32];
+    std::snprintf(name, sizeof name, "wall_%04d.vtp", snapshot++);
+    write_vtk(w, vtk_dir / name);
+    pvd->add(w.model().time(), vtk_dir / name);
+    last_snap = w.model().step_count();
+  };
+
+  std::vector<double> t, drift, gacc;
+  double peak = 0, t_peak = 0;
+  std::uint64_t next_progress = 0;
+  const std::uint64_t tenth = std::max<std::uint64_t>(1, total / 10);
+  auto on_sample = [&](const wall_type& w, const shear_wall_sample& s) {
+    t.push_back(s.time);
+    drift.push_back(s.displacement);
+    gacc.push_back(ag(s.time));
+    drift_csv.row(s.time, gacc.back(), s.displacement * 1e3, s.angle);
+    if (std::abs(s.displacement) > peak) {
+      peak = std::abs(s.displacement);
+      t_peak = s.time;
+    }
+    if (pvd && s.step >= next_vtk) {
+      snap(w);
+      next_vtk += static_cast<std::uint64_t>(vtk_every);
+    }
+    if (s.step >= next_progress) {
+      next_progress += tenth;
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+      std::fprintf(stderr, "  %3.0f %%  t %6.2f s  drift %8.2f mm  failures %zu  (%.1f s)\n",
+                   100.0 * static_cast<double>(s.step) / static_cast<double>(total), s.time,
+                   s.displacement * 1e3, w.failures().size(), el);
+    }
+  };
+  auto on_failure = [&](const wall_type& w, const shear_wall_failure& f) {
+    char line[200];
+    std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%s,%zu,%.17g,%.17g\n", f.order, f.time,
+                  w.sample().displacement * 1e3, f.kind(), f.id, f.x, f.y);
+    fail_csv << line << std::flush;
+  };
+  std::uint64_t steps = 0;
+  bool stopped = false;
+  const std::uint64_t chunk = 10000;
+  while (wall.model().step_count() < total) {
+    steps += wall.run(on_sample, on_failure, chunk);
+    if (peak / H >= 2 * collapse) {
+      stopped = true;
+      break;
+    }
+  }
+  if (pvd && last_snap != wall.model().step_count()) snap(wall);
+  drift_csv.close();
+  fail_csv.close();
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+
+  const auto& failures = wall.failures();
+  std::size_t nails_failed = 0;
+  for (const auto& f : failures) nails_failed += f.is_nail ? 1 : 0;
+  const bool collapsed = peak / H >= collapse || nails_failed == wall.nails().size();
+  double residual = 0;
+  std::size_t nres = 0;
+  const double t_end = t.empty() ? 0 : t.back();
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t_end - 1.0) {
+      residual += drift[k];
+      ++nres;
+    }
+  if (nres > 0) residual /= static_cast<double>(nres);
+
+  eio::json_object s;
+  s.set("test", "shear wall with storey mass under uniform base excitation (relative coordinates)");
+  s.set("record", g.name).set("record_pga_g", ld::pga(g) / ld::standard_gravity)
+      .set("record_duration_s", ld::duration(g)).set("quiet_s", quiet)
+      .set("synthetic", !ro.record.has_value());
+  s.set("peak_drift_mm", peak * 1e3).set("peak_drift_angle_rad", peak / H).set("time_of_peak_drift_s", t_peak)
+      .set("residual_drift_mm", residual * 1e3).set("residual_drift_angle_rad", residual / H)
+      .set("residual_definition", "mean drift over the last 1 s of the run");
+  if (!failures.empty()) s.set("time_of_first_failure_s", failures.front().time);
+  else s.set_null("time_of_first_failure_s");
+  s.set("n_failures", failures.size()).set("nails_failed", nails_failed).set("nails", wall.nails().size());
+  s.set("collapsed", collapsed)
+      .set("collapse_criterion", "peak drift angle >= " + std::to_string(collapse) +
+                                     " rad (1/" + std::to_string(collapse_inv) + "), or every nail failed")
+      .set("stopped_early_at_twice_collapse_angle", stopped);
+  std::vector<eio::json_object> fl;
+  for (const auto& f : failures) {
+    eio::json_object j;
+    j.set("order", f.order).set("kind", f.kind()).set("id", f.id).set("x_m", f.x).set("y_m", f.y)
+        .set("time_s", f.time);
+    fl.push_back(j);
+  }
+  s.set("failures", fl);
+  s.set("steps", steps).set("elapsed_s", elapsed).set("dt_s", wall.dt()).set("stable_dt_s", wall.stable_dt())
+      .set("particles", wall.particle_count()).set("top_mass_kg", top_mass).set("damping_h", p.damping_h)
+      .set("nail_law", "trilinear envelope (CN50) + slip_pinching").set("tie_rods", "both columns")
+      .set("formulation", "relative coordinates: -m a_g on every particle, supports fixed, damping on relative velocity");
+  s.save(out / "summary.json");
+
+  {
+    std::vector<double> ang, gs;
+    double gmax = 0;
+    for (const double a : gacc) gmax = std::max(gmax, std::abs(a));
+    double dmax = 0;
+    for (const double d : drift) dmax = std::max(dmax, std::abs(d) / H);
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      ang.push_back(drift[k] / H);
+      gs.push_back(gmax > 0 && dmax > 0 ? gacc[k] / gmax * dmax : 0.0);
+    }
+    eio::svg_plot plot("Shear wall under ground motion: top drift angle", "time [s]", "drift angle [rad]");
+    plot.add_series("ground acceleration (scaled to the plot)", t, gs, {.colour = "#bbbbbb", .line_width = 1.0});
+    plot.add_series("drift angle", t, ang, {.colour = "#0072b2", .line_width = 1.5});
+    for (const auto& f : failures) {
+      const auto it = std::lower_bound(t.begin(), t.end(), f.time);
+      const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(it - t.begin()), t.size() - 1);
+      plot.annotate(f.time, ang[k], "", "#e69f00");
+    }
+    plot.add_hline(collapse, "collapse", "#d55e00");
+    plot.add_hline(-collapse, "", "#d55e00");
+    plot.set_legend(eio::legend_position::bottom_right);
+    plot.save(out / "drift.svg");
+  }
+  std::printf("wall earthquake: %llu steps, %.1f s wall-clock; peak drift %.1f mm (1/%.0f rad) at %.2f s, "
+              "residual %.1f mm; %zu failures (first at %s s); collapsed: %s\n",
+              static_cast<unsigned long long>(steps), elapsed, peak * 1e3, peak > 0 ? H / peak : 0.0, t_peak,
+              residual * 1e3, failures.size(),
+              failures.empty() ? "-" : std::to_string(failures.front().time).c_str(), collapsed ? "yes" : "no");
+  std::printf("  wrote %s/{drift.csv, failures.csv, summary.json, drift.svg%s}\n", out.string().c_str(),
+              pvd ? ", wall.pvd, vtk/" : "");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "wall_earthquake: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wall_earthquake: error: %s\n", e.what());
+    return 1;
+  }
+}
