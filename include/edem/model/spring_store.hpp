@@ -58,9 +58,10 @@ struct spring_store {
   };
   std::vector<break_record> newly_broken;  ///< filled by the kernel, emptied between steps
 
-  /// Buffered assembly: nodal forces of spring s at [s * arity * D, (s + 1) * arity * D) [N].
+  /// Buffered assembly: nodal forces of spring s at [s * slot_size, (s + 1) * slot_size) [N],
+  /// one D-vector per stored node (every node but `derived`, see below).
   std::vector<S> contribution;
-  /// Buffered assembly: the slots (s * arity + a) of particle i are
+  /// Buffered assembly: the entries (s * arity + a: spring s, node a) of particle i are
   /// incidence[incidence_start[i] .. incidence_start[i + 1]), in increasing spring order.
   std::vector<index_t> incidence_start;
   std::vector<index_t> incidence;
