@@ -5,6 +5,9 @@
 // kernel (scatter assembly, std::atan2 angle springs, spring order, float) compute the same
 // forces as the default to within rounding.
 #include <edem/edem.hpp>
+#include <edem/laws/pentalinear.hpp>
+#include <edem/laws/trilinear.hpp>
+#include <edem/params/paper.hpp>
 #include <edem/specimens/benchmark_lattice.hpp>
 #include <edem/specimens/shear_wall.hpp>
 
@@ -139,4 +142,68 @@ TEST_CASE("kernel variants compute the default's forces to within rounding") {
     // stretch: force differences ~ k |x| eps_f / |d| ~ 1e-4 relative
     CHECK(relative_force_difference(base, m) < 1e-3);
   }
+}
+
+// The buffered kernel handles every law in one loop without branches: a spring that breaks
+// is marked and its record written after the loop. The scatter assembly evaluates spring by
+// spring with an early exit. With one spring per particle pair no sum has two terms, so the
+// two must agree bit for bit: the same fracture records (spring, step, deformation, force
+// before) and the same positions; and each spring must break in the first step whose
+// deformation reaches its D3 (hand check against the prescribed ramp).
+TEST_CASE("breaking joints: buffered and scatter assemblies give the same fractures, bit for bit") {
+  using nail = edem::spring<edem::slip, edem::trilinear>;
+  using clamp = edem::spring<edem::axial, edem::pentalinear>;
+  using joints = edem::model<double, 2, edem::particle_viscous, edem::central_difference, nail, clamp>;
+  const double dt = 1.0 / 4096.0;
+  const int pairs = 12;
+  auto make = [&](edem::assembly a) {
+    joints m(dt, {0.01});
+    for (int j = 0; j < pairs; ++j) {
+      const double y = 0.5 * j;
+      const bool is_nail = j % 2 == 0;
+      const auto p0 = m.add_particle({0.0, y}, 1.0);
+      const auto p1 = m.add_particle({is_nail ? 0.0 : 0.05, y}, 1.0);
+      if (is_nail)
+        m.add<nail>({p0, p1}, edem::paper::cn50<double>(0.016 + 0.001 * j));
+      else
+        m.add<clamp>({p0, p1}, edem::paper::c120<double>());
+      m.fix(p0);
+      m.fix(p1, 1);
+      const double rate = 0.02 + 0.004 * j;  // m/s: each joint breaks in another step
+      m.prescribe(p1, 0, [rate](double t) { return rate * t; });  // displacement from x0
+    }
+    m.set_assembly(a);
+    return m;
+  };
+  auto buffered = make(edem::assembly::buffered);
+  auto scatter = make(edem::assembly::scatter);
+  edem::fracture_recorder<double> fb, fs;
+  for (int k = 0; k < 8192; ++k) {
+    buffered.step(fb);
+    scatter.step(fs);
+  }
+  REQUIRE(fb.events.size() == static_cast<std::size_t>(pairs));  // every joint broke
+  REQUIRE(fs.events.size() == fb.events.size());
+  for (std::size_t e = 0; e < fb.events.size(); ++e) {
+    const auto& a = fb.events[e];
+    const auto& b = fs.events[e];
+    CHECK(a.store == b.store);
+    CHECK(a.spring == b.spring);
+    CHECK(a.step == b.step);
+    CHECK(std::memcmp(&a.deformation, &b.deformation, sizeof(double)) == 0);
+    CHECK(std::memcmp(&a.force_before, &b.force_before, sizeof(double)) == 0);
+    CHECK(a.force_before != 0.0);
+    // the forces of step k are evaluated at t = k dt (central difference); the ramp then
+    // stands at u = rate t, the first such u >= D3 breaks the joint
+    const int j = a.store == 0 ? 2 * static_cast<int>(a.spring) : 2 * static_cast<int>(a.spring) + 1;
+    const double rate = 0.02 + 0.004 * j;
+    const double D3 = a.store == 0 ? 0.016 + 0.001 * j : edem::paper::c120<double>().d3;
+    CHECK(rate * a.time >= D3 * (1 - 1e-12));
+    CHECK(rate * (a.time - dt) < D3);
+  }
+  CHECK(same_bits(buffered.particles().x, scatter.particles().x));
+  CHECK(same_bits(buffered.particles().v, scatter.particles().v));
+  CHECK(same_bits(buffered.springs<nail>().force, scatter.springs<nail>().force));
+  CHECK(same_bits(buffered.springs<clamp>().force, scatter.springs<clamp>().force));
+  CHECK(same_bits(buffered.particles().f, scatter.particles().f));
 }

@@ -45,10 +45,13 @@ struct breakable {
   }
   template <class S>
   static law_response<S> evaluate(const params<S>& p, state<S>& st, S d) {
-    if (st.broken) return {S(0), false};
-    const law_response<S> r = Law::evaluate(p, st.inner, d);
-    if (r.broken) st.broken = true;
-    return r;
+    // selects, not an early return, so that a kernel over many springs can vectorise
+    const bool was_broken = st.broken;
+    auto inner = st.inner;
+    const law_response<S> r = Law::evaluate(p, inner, d);
+    st.inner = was_broken ? st.inner : inner;
+    st.broken = was_broken || r.broken;
+    return {was_broken ? S(0) : r.force, !was_broken && r.broken};
   }
   template <class S>
   static S energy(const params<S>& p, const state<S>& st, S d)

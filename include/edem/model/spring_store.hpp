@@ -154,76 +154,93 @@ struct spring_store {
   /// Position of node a's force among the stored ones (a != derived).
   static constexpr std::size_t stored_position(std::size_t a) { return a < derived ? a : a - 1; }
 
-  /// The buffered kernel's loop for laws that cannot break. Raw restrict parameters (not
-  /// members) tell the compiler that the arrays do not overlap, which it needs to
-  /// vectorise; with GCC and Clang that also takes -fno-math-errno (sqrt) and, for gathers,
-  /// a target with them (e.g. -march=x86-64-v3).
+  /// The buffered kernel's loop: straight-line code (no early exit, selects instead of
+  /// branches) so that the compiler can vectorise across springs where the law allows it.
+  /// Raw restrict parameters (not members) tell the compiler that the arrays do not
+  /// overlap, which it needs to vectorise; with GCC and Clang that also takes
+  /// -fno-math-errno (sqrt) and, for gathers, a target with them (e.g. -march=x86-64-v3).
+  ///
+  /// A broken spring (dead[s] != 0) is evaluated like the others and its results dropped:
+  /// force and slots zero, law history unchanged. For a law that can break, a spring that
+  /// breaks now is marked dead[s] = 2, keeps its last force (the force before fracture) and
+  /// has its deformation parked in its first slot; the return value says whether any did,
+  /// and compute() then turns those marks into fracture records.
   template <bool WithDashpot>
-  static void compute_straight(const S* __restrict xs, const S* __restrict vs,
+  static bool compute_straight(const S* __restrict xs, const S* __restrict vs,
                                const nodes_type* __restrict node,
                                const reference_type* __restrict ref,
                                const params_type* __restrict par, state_type* __restrict hist,
-                               const S* __restrict damp, const std::uint8_t* __restrict dead,
+                               const S* __restrict damp, std::uint8_t* __restrict dead,
                                S* __restrict last, S* __restrict out, std::size_t begin,
                                std::size_t end) {
-      for (std::size_t s = begin; s < end; ++s) {
-        std::array<vec<S, D>, n_nodes> x;
+    bool any_broke = false;
+    for (std::size_t s = begin; s < end; ++s) {
+      std::array<vec<S, D>, n_nodes> x;
+      for (std::size_t a = 0; a < n_nodes; ++a) {
+        const std::size_t o = particle_set<S, D>::offset(node[s][a]);
+        for (int k = 0; k < D; ++k) x[a][k] = xs[o + static_cast<std::size_t>(k)];
+      }
+      const auto m = Kin::template measure<S, D>(ref[s], x);
+      const bool alive = dead[s] == 0;
+      bool intact = alive, snaps = false;
+      S P;
+      if constexpr (Lw::can_break) {
+        state_type h = hist[s];
+        const law_response<S> r = Lw::evaluate(par[s], h, m.deformation);
+        if (alive) hist[s] = h;
+        snaps = alive & r.broken;
+        intact = alive & !r.broken;
+        any_broke |= snaps;
+        dead[s] = snaps ? std::uint8_t(2) : dead[s];
+        P = r.force;
+      } else {
+        P = Lw::evaluate(par[s], hist[s], m.deformation).force;
+      }
+      if constexpr (WithDashpot) {
+        S rate = S(0);
         for (std::size_t a = 0; a < n_nodes; ++a) {
           const std::size_t o = particle_set<S, D>::offset(node[s][a]);
-          for (int k = 0; k < D; ++k) x[a][k] = xs[o + static_cast<std::size_t>(k)];
-        }
-        const auto m = Kin::template measure<S, D>(ref[s], x);
-        S P = Lw::evaluate(par[s], hist[s], m.deformation).force;
-        if constexpr (WithDashpot) {
-          S rate = S(0);
-          for (std::size_t a = 0; a < n_nodes; ++a) {
-            const std::size_t o = particle_set<S, D>::offset(node[s][a]);
-            for (int k = 0; k < D; ++k)
-              rate += m.gradient[a][k] * vs[o + static_cast<std::size_t>(k)];
-          }
-          P += damp[s] * rate;
-        } else {
-          (void)vs;
-          (void)damp;
-        }
-        P = dead[s] ? S(0) : P;
-        last[s] = P;
-        S* slot = out + s * slot_size;
-        for (std::size_t a = 0; a < n_nodes; ++a) {
-          if (a == derived) continue;  // compile-time: the loop is unrolled
           for (int k = 0; k < D; ++k)
-            slot[stored_position(a) * D + static_cast<std::size_t>(k)] = -P * m.gradient[a][k];
+            rate += m.gradient[a][k] * vs[o + static_cast<std::size_t>(k)];
         }
+        P += damp[s] * rate;
+      } else {
+        (void)vs;
+        (void)damp;
       }
+      P = intact ? P : S(0);
+      if constexpr (Lw::can_break)
+        last[s] = snaps ? last[s] : P;
+      else
+        last[s] = P;
+      S* slot = out + s * slot_size;
+      for (std::size_t a = 0; a < n_nodes; ++a) {
+        if (a == derived) continue;  // compile-time: the loop is unrolled
+        for (int k = 0; k < D; ++k)
+          slot[stored_position(a) * D + static_cast<std::size_t>(k)] = -P * m.gradient[a][k];
+      }
+      if constexpr (Lw::can_break) slot[0] = snaps ? m.deformation : slot[0];
+    }
+    return any_broke;
   }
 
   /// Buffered kernel over springs [begin, end): writes each spring's nodal forces into its
   /// own slots (zeros for a broken spring). Safe to run on disjoint ranges concurrently;
-  /// fractures go to `breaks` (one list per thread).
+  /// fractures go to `breaks` (one list per thread), in increasing spring order.
   template <bool WithDashpot>
   void compute(const particle_set<S, D>& p, std::size_t begin, std::size_t end,
                std::vector<break_record>& breaks) {
-    S* __restrict out = contribution.data();
-    if constexpr (!Lw::can_break) {
-      // Straight-line body (no early exit, selects instead of branches) so that the
-      // compiler can vectorise across springs. A spring of a law that cannot break is
-      // only ever broken from outside; it is evaluated like the others and its force
-      // replaced by zero.
-      compute_straight<WithDashpot>(p.x.data(), p.v.data(), nodes.data(), reference.data(),
-                                    params.data(), state.data(), dashpot.data(), broken.data(),
-                                    force.data(), out, begin, end);
-      return;
-    }
+    S* out = contribution.data();
+    const bool any_broke = compute_straight<WithDashpot>(
+        p.x.data(), p.v.data(), nodes.data(), reference.data(), params.data(), state.data(),
+        dashpot.data(), broken.data(), force.data(), out, begin, end);
+    if (!any_broke) return;  // rare: the scan below runs only in a step with a fracture
     for (std::size_t s = begin; s < end; ++s) {
+      if (broken[s] != 2) continue;
+      broken[s] = 1;
       S* slot = out + s * slot_size;
-      const bool intact =
-          !broken[s] && evaluate_one<WithDashpot>(p, s, breaks, [&](std::size_t a, const vec<S, D>& F) {
-            if (a == derived) return;
-            for (int k = 0; k < D; ++k)
-              slot[stored_position(a) * D + static_cast<std::size_t>(k)] = F[k];
-          });
-      if (!intact)
-        for (std::size_t k = 0; k < slot_size; ++k) slot[k] = S(0);
+      breaks.push_back({s, slot[0]});
+      slot[0] = S(0);
     }
   }
 
