@@ -1,9 +1,11 @@
 # SPDX-License-Identifier: MIT
-# Each examples/<stem>.cpp is a program named <stem>.
+# Each examples/<stem>.cpp is a program named <stem>; examples/common/ holds what they share
+# (headers for the examples only, not part of the library).
 file(GLOB edem_example_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 foreach(src IN LISTS edem_example_sources)
   get_filename_component(stem "${src}" NAME_WE)
   add_executable(${stem} "${src}")
+  target_include_directories(${stem} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/common")
   target_link_libraries(${stem} PRIVATE edem::edem)
   edem_target_warnings(${stem})
   edem_target_speed(${stem})
@@ -19,13 +21,16 @@ if(TEST demo)
   set_tests_properties(demo PROPERTIES LABELS demo)
 endif()
 
-# A killed and resumed shear-wall run gives the same files as an unbroken one
-# (tests/robustness/example_resume.cmake). Labelled demo: it runs the example three times,
-# so it belongs with the examples' workflow, not the unit tests (nor under the sanitizers).
-if(TARGET shear_wall)
-  add_test(NAME demo.resume
-    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:shear_wall>
-            -DOUT=${PROJECT_BINARY_DIR}/results/resume_check
-            -P ${PROJECT_SOURCE_DIR}/tests/robustness/example_resume.cmake)
-  set_tests_properties(demo.resume PROPERTIES LABELS demo)
-endif()
+# demo.resume.<example>: a killed and resumed run of a reduced case gives the same files as an
+# unbroken one (tests/robustness/example_resume.cmake). Labelled demo: each runs its example
+# about twice, so it belongs with the examples' workflow, not the unit tests (nor under the
+# sanitizers).
+foreach(example IN ITEMS shear_wall cyclic_wall wall_earthquake)
+  if(TARGET ${example})
+    add_test(NAME demo.resume.${example}
+      COMMAND ${CMAKE_COMMAND} -DEXAMPLE=${example} -DEXE=$<TARGET_FILE:${example}>
+              -DOUT=${PROJECT_BINARY_DIR}/results/resume_check/${example}
+              -P ${PROJECT_SOURCE_DIR}/tests/robustness/example_resume.cmake)
+    set_tests_properties(demo.resume.${example} PROPERTIES LABELS demo)
+  endif()
+endforeach()

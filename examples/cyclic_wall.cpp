@@ -17,6 +17,12 @@
 // the energies are split into damping and hysteretic parts. `--amplitudes N` keeps only the first N
 // amplitude steps for a short run.
 //
+// Options (--help shows the defaults): the protocol --rate-mm-per-s, --amplitudes N (1..7),
+// --cycles N (per amplitude), --final-angle-inv N (push to 1/N rad, 0: none); the wall
+// --hysteresis 1|0, --h (particle damping), --d3-mm, --cell-mm, --spacing-mm,
+// --nail-spacing-mm (larger values: a quick, coarse wall); --record-mm (drive between curve
+// samples); --checkpoint-every N and --resume (below); --out DIR.
+//
 // Writes to --out DIR (default results/cyclic_wall/):
 //   curve.csv      time_s, drive_mm, displacement_mm, angle_rad, load_kN, drag_kN
 //   cycles.csv     cycle, step, repetition, amplitude_mm, angle_rad, t_begin_s, t_end_s,
@@ -30,6 +36,19 @@
 //   summary.json   characteristic values of each side (negative side as positive numbers),
 //                  failure sequence, energies, run data and parameters
 //   hysteresis.svg load vs shear angle with both envelopes
+//   checkpoint.edem  with --checkpoint-every N: the run's state every N steps (atomic)
+//
+// Restart: `--checkpoint-every N` saves the complete state (model, recorded samples and
+// dashpot power, failures, every option but --checkpoint-every) to DIR/checkpoint.edem every
+// N steps, atomically; the protocol's position is the model's time, and cycles, energies and
+// envelopes are evaluated from the samples at the end. `--resume` (a flag; same --out and
+// the same options, else it stops with an error naming the options that differ) loads it and
+// continues: curve.csv and failures.csv are rewritten up to the checkpoint and continued, so
+// a run killed at any point and resumed gives the same files as an unbroken run (ctest
+// demo.resume.cyclic_wall checks it).
+#include "example_main.hpp"
+#include "wall_run.hpp"
+
 #include <edem/analysis/cyclic_envelope.hpp>
 #include <edem/detail/cli.hpp>
 #include <edem/io/atomic_file.hpp>
@@ -44,11 +63,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <exception>
-#include <fstream>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -74,6 +92,22 @@ struct options {
   shear_wall_params p;
   edem::loading::protocol protocol;
   bool hysteresis = true;
+  edem_examples::run_settings settings;  // the options that define the run (--resume checks them)
+  int checkpoint_every = 0;
+  bool resume = false;
+};
+
+/// Everything of the run that is not in the model: restored on --resume. (The protocol's
+/// position is the model's time; envelopes and energies are evaluated from the samples.)
+struct run_record {
+  std::vector<shear_wall_sample> samples;  // the curve
+  std::vector<double> dpow;  // W, power of the particle dashpots at each sample
+  std::vector<shear_wall_failure> failures;
+  /// The fields in the checkpoint, in order (edem_examples::record_writer / record_reader).
+  template <class IO>
+  void fields(IO& io) {
+    io.samples(samples).columns({&dpow}).failures(failures);
+  }
 };
 
 template <class Wall>
@@ -81,8 +115,15 @@ int run_wall(const options& o, const std::filesystem::path& out) {
   const auto& p = o.p;
   const edem::loading::cyclic_history history(o.protocol);
   const auto clock0 = std::chrono::steady_clock::now();
+  const edem_examples::checkpointing ckpt(out, o.checkpoint_every, o.resume,
+                                          "edem examples/cyclic_wall run record v1", o.settings);
   Wall wall(p);
   const std::uint64_t total = wall.total_steps();
+  run_record rec;
+  if (ckpt.resuming()) {
+    ckpt.resume(wall.model(), rec);
+    edem_examples::report_resume(ckpt.file(), wall.model(), rec.samples.size(), rec.failures.size(), 0);
+  }
   std::fprintf(stderr,
                "cyclic wall: %zu particles, %zu nails (%s), protocol %s: %zu cycles + push, "
                "%.0f mm of drive at %.1f mm/s = %.1f s, dt %.3g s, %llu steps\n",
@@ -92,49 +133,46 @@ int run_wall(const options& o, const std::filesystem::path& out) {
                history.duration() * p.rate * 1e3, p.rate * 1e3, history.duration(), wall.dt(),
                static_cast<unsigned long long>(total));
 
+  // the files; a resumed run first writes them again up to the checkpoint
   edem::io::csv_writer curve(out / "curve.csv", {"time_s", "drive_mm", "displacement_mm",
                                                  "angle_rad", "load_kN", "drag_kN"});
-  std::ofstream fail_csv(out / "failures.csv", std::ios::out | std::ios::trunc);
-  if (!fail_csv) throw std::runtime_error("cannot open " + (out / "failures.csv").string());
-  fail_csv << "order,time_s,displacement_mm,load_kN,kind,id,x_m,y_m\n" << std::flush;
-
-  std::vector<double> t, drv, d, ang, P, drag, dpow;
-  std::uint64_t next_progress = 0;
-  const std::uint64_t every = std::max<std::uint64_t>(1, total / 20);
+  const auto curve_row = [&](const shear_wall_sample& s) {
+    curve.row(s.time, s.drive * 1e3, s.displacement * 1e3, s.angle, s.load * 1e-3, s.drag * 1e-3);
+  };
+  for (const auto& s : rec.samples) curve_row(s);
+  curve.flush();
+  edem_examples::failure_log fail_csv(out / "failures.csv",
+                                      "order,time_s,displacement_mm,load_kN,kind,id,x_m,y_m", true,
+                                      rec.failures);
+  edem_examples::progress progress(total, 20, wall.model().step_count(), clock0);
   auto on_sample = [&](const Wall& w, const shear_wall_sample& s) {
-    t.push_back(s.time);
-    drv.push_back(s.drive);
-    d.push_back(s.displacement);
-    ang.push_back(s.angle);
-    P.push_back(s.load);
-    drag.push_back(s.drag);
+    rec.samples.push_back(s);
     {  // power of the particle dashpots, sum C_i |v_i|^2 [W] (the driven loading point excluded)
       const auto& pt = w.model().particles();
       double pw = 0;
       for (edem::index_t i = 0; i < pt.size(); ++i)
         if (i != w.loading_point())
           pw += pt.damping[static_cast<std::size_t>(i)] * pt.velocity(i).squaredNorm();
-      dpow.push_back(pw);
+      rec.dpow.push_back(pw);
     }
-    curve.row(s.time, s.drive * 1e3, s.displacement * 1e3, s.angle, s.load * 1e-3, s.drag * 1e-3);
-    if (s.step >= next_progress) {
-      next_progress += every;
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+    curve_row(s);
+    if (progress.due(s.step))
       std::fprintf(stderr, "  %3.0f %%  t %7.2f s  A %8.2f mm  load %7.3f kN  failures %zu  (%.1f s)\n",
-                   100.0 * static_cast<double>(s.step) / static_cast<double>(total), s.time,
-                   s.displacement * 1e3, s.load * 1e-3, w.failures().size(), el);
-    }
+                   progress.percent(s.step), s.time, s.displacement * 1e3, s.load * 1e-3,
+                   rec.failures.size(), progress.seconds());
   };
-  auto on_failure = [&](const Wall&, const shear_wall_failure& f) {
-    char line[200];
-    std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%.17g,%s,%zu,%.17g,%.17g\n", f.order, f.time,
-                  f.displacement * 1e3, f.load * 1e-3, f.kind(), f.id, f.x, f.y);
-    fail_csv << line << std::flush;
-  };
-  const std::uint64_t steps = wall.run(on_sample, on_failure);
+  auto on_failure = [&](const Wall&, const shear_wall_failure& f) { fail_csv.add(f); };
+  const std::uint64_t start_step = wall.model().step_count();
+  const std::uint64_t steps = ckpt.run(wall, on_sample, on_failure, curve, rec);
   curve.close();
   fail_csv.close();
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+
+  const auto& failures = rec.failures;
+  const auto& dpow = rec.dpow;
+  const edem_examples::sample_columns recorded(rec.samples);
+  const auto &t = recorded.time, &d = recorded.displacement, &ang = recorded.angle, &P = recorded.load,
+             &drag = recorded.drag;
 
   // ----- cycles and energies
   const auto W = edem::cumulative_work(d, P);
@@ -201,7 +239,6 @@ int run_wall(const options& o, const std::filesystem::path& out) {
       .set("first_cycles_negative", cv.envelope.first_cycles_negative);
   s.set("energy_cycles_J", cyc_energy).set("energy_total_cycles_J", total_energy)
       .set("energy_hysteretic_cycles_J", cyc_hyst).set("energy_hysteretic_total_J", total_hyst);
-  const auto& failures = wall.failures();
   std::vector<edem::io::json_object> fl;
   for (const auto& f : failures) {
     edem::io::json_object j;
@@ -224,7 +261,8 @@ int run_wall(const options& o, const std::filesystem::path& out) {
   s.set("protocol", pr);
   double max_drag = 0;
   for (const double v : drag) max_drag = std::max(max_drag, std::abs(v));
-  s.set("steps", steps).set("elapsed_s", elapsed).set("dt_s", wall.dt())
+  s.set("steps", wall.model().step_count()).set("steps_this_run", steps)
+      .set("resumed_from_step", start_step).set("elapsed_s", elapsed).set("dt_s", wall.dt())
       .set("stable_dt_s", wall.stable_dt()).set("particles", wall.particle_count())
       .set("nails", wall.nails().size()).set("max_damping_drag_kN", max_drag * 1e-3)
       .set("samples", t.size());
@@ -283,15 +321,17 @@ int run_wall(const options& o, const std::filesystem::path& out) {
 }
 
 int run(int argc, char** argv) {
+  const bool resume = edem_examples::take_flag(argc, argv, "--resume");
   shear_wall_params p;
   double d3_mm = p.nail_d3 * 1e3, cell_mm = p.cell * 1e3, spacing_mm = p.member_spacing * 1e3;
   double nail_mm = p.nail_spacing * 1e3, rate_mm = p.rate * 1e3, record_mm = p.record_interval * 1e3;
   double final_inv = 15;
-  int amplitudes = 7, cycles = 3, hysteresis = 1;
+  int amplitudes = 7, cycles = 3, hysteresis = 1, checkpoint_every = 0;
   edem::detail::cli cli("cyclic_wall",
                         "Plywood-sheathed shear wall under the Japanese reversed cyclic protocol:\n"
                         "hysteresis curve, first-cycle envelopes and characteristic values of\n"
-                        "each side, energy per cycle, failure sequence.",
+                        "each side, energy per cycle, failure sequence.\n"
+                        "--resume (a flag) continues a run from OUT/checkpoint.edem.",
                         "results/cyclic_wall");
   cli.option("rate-mm-per-s", rate_mm, "drive speed of the loading point [mm/s]")
       .option("amplitudes", amplitudes, "number of amplitude steps kept, 1..7 (1/450 .. 1/50 rad)")
@@ -303,7 +343,9 @@ int run(int argc, char** argv) {
       .option("cell-mm", cell_mm, "panel lattice cell size (largest side) [mm]")
       .option("spacing-mm", spacing_mm, "frame particle spacing (largest) [mm]")
       .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]")
-      .option("record-mm", record_mm, "drive between curve samples [mm]");
+      .option("record-mm", record_mm, "drive between curve samples [mm]")
+      .option("checkpoint-every", checkpoint_every,
+              "save the run's state to OUT/checkpoint.edem every N steps (0: never)");
   if (!cli.parse(argc, argv)) return 0;
   if (amplitudes < 1 || amplitudes > 7)
     throw std::invalid_argument("option '--amplitudes': expected 1..7, got " + std::to_string(amplitudes));
@@ -330,6 +372,12 @@ int run(int argc, char** argv) {
   p.duration = history.duration();
   o.p = p;
   o.hysteresis = hysteresis == 1;
+  o.settings.add("--rate-mm-per-s", rate_mm).add("--amplitudes", amplitudes).add("--cycles", cycles)
+      .add("--final-angle-inv", final_inv).add("--hysteresis", hysteresis).add("--h", p.damping_h)
+      .add("--d3-mm", d3_mm).add("--cell-mm", cell_mm).add("--spacing-mm", spacing_mm)
+      .add("--nail-spacing-mm", nail_mm).add("--record-mm", record_mm);
+  o.checkpoint_every = checkpoint_every;
+  o.resume = resume;
 
   const auto out = cli.out();
   edem::io::ensure_directory(out);
@@ -340,14 +388,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "cyclic_wall: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cyclic_wall: error: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return edem_examples::guarded_main("cyclic_wall", argc, argv, run); }

@@ -15,6 +15,8 @@
 //
 // Geometry: span 18 h with the loads at the third points (EN 408's four-point layout).
 // Output directory: --out DIR (default results/four_point_bending/).
+#include "example_main.hpp"
+
 #include <edem/detail/cli.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
@@ -24,8 +26,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <exception>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -224,14 +224,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "four_point_bending: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "four_point_bending: error: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return edem_examples::guarded_main("four_point_bending", argc, argv, run); }

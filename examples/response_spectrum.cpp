@@ -16,6 +16,8 @@
 //   spectrum.svg   PSA [g] against period
 //   record.csv     time_s, accel_m_per_s2 (the record as used, after scaling)
 //   summary.json   record, sampling, PGA, damping, peak of the spectrum
+#include "example_main.hpp"
+
 #include <edem/analysis/response_spectrum.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
@@ -31,7 +33,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <exception>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -181,14 +182,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "response_spectrum: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "response_spectrum: error: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return edem_examples::guarded_main("response_spectrum", argc, argv, run); }

@@ -6,6 +6,11 @@
 // movement of the top-left particle A blocked (tie-rod), A pulled to the right through a
 // loading rod whose far end is driven at 10 mm/s to 200 mm (specimens/shear_wall.hpp).
 //
+// Options (--help shows the defaults): --d3-mm, --h (particle damping), --cell-mm,
+// --spacing-mm, --nail-spacing-mm (the wall's discretisation: larger values give a quick,
+// coarse wall), --max-disp-mm, --rate-mm-per-s (the drive), --vtk-every N (0: no snapshots),
+// --checkpoint-every N and --resume (below), --out DIR.
+//
 // Writes to --out DIR (default results/shear_wall/):
 //   curve.csv     time_s, displacement_mm, angle_rad, load_kN, drag_kN  (incremental, flushed)
 //   failures.csv  order, time_s, displacement_mm, kind (nail/joint), id, x_m, y_m (flushed)
@@ -16,27 +21,28 @@
 //   checkpoint.edem  with --checkpoint-every N: the run's state every N steps (atomic)
 //
 // Restart: `--checkpoint-every N` saves the complete state (model, recorded curve, failures,
-// snapshot list) to DIR/checkpoint.edem every N steps, atomically. `--resume` (same --out and
-// the same options) loads it and continues: curve.csv and failures.csv are rewritten up to
-// the checkpoint and continued, so a run killed at any point and resumed gives the same files
-// as an unbroken run (the model's state is restored bit for bit, io/checkpoint.hpp).
+// snapshot bookkeeping, every option but --checkpoint-every) to DIR/checkpoint.edem every
+// N steps, atomically. `--resume` (a flag; same --out and the same options, else it stops
+// with an error naming the options that differ) loads it and continues: curve.csv,
+// failures.csv and wall.pvd are rewritten up to the checkpoint and continued, so a run killed
+// at any point and resumed gives the same files as an unbroken run (the model's state is
+// restored bit for bit, io/checkpoint.hpp; ctest demo.resume.shear_wall checks it).
+#include "example_main.hpp"
+#include "wall_run.hpp"
+
 #include <edem/detail/cli.hpp>
 #include <edem/io/atomic_file.hpp>
-#include <edem/io/checkpoint.hpp>
 #include <edem/io/csv.hpp>
 #include <edem/io/json.hpp>
 #include <edem/io/svg.hpp>
-#include <edem/io/vtk.hpp>
 #include <edem/specimens/shear_wall.hpp>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <exception>
-#include <fstream>
-#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -49,37 +55,6 @@ using edem::specimens::shear_wall;
 using edem::specimens::shear_wall_failure;
 using edem::specimens::shear_wall_params;
 using edem::specimens::shear_wall_sample;
-
-/// One VTK snapshot: all particles, all two-node springs (normal, nails, joint components).
-void write_vtk(const shear_wall& w, const std::filesystem::path& file) {
-  const auto& m = w.model();
-  const auto& pt = m.particles();
-  std::vector<std::array<std::size_t, 2>> lines;
-  std::vector<int> kind, broken;
-  std::vector<double> force;
-  auto add_store = [&](const auto& st, int k) {
-    for (std::size_t s = 0; s < st.size(); ++s) {
-      lines.push_back({static_cast<std::size_t>(st.nodes[s][0]),
-                       static_cast<std::size_t>(st.nodes[s][1])});
-      kind.push_back(k);
-      broken.push_back(st.broken[s] ? 1 : 0);
-      force.push_back(st.force[s]);
-    }
-  };
-  add_store(m.springs<shear_wall::normal>(), 0);
-  add_store(m.springs<shear_wall::nail_spring>(), 1);
-  add_store(m.springs<shear_wall::joint_axial>(), 2);
-  add_store(m.springs<shear_wall::joint_shear>(), 3);
-  std::vector<double> disp(pt.x.size());
-  for (std::size_t r = 0; r < pt.x.size(); ++r) disp[r] = pt.x[r] - pt.x0[r];
-  edem::io::vtk_polydata vtp(pt.x, 2);
-  vtp.set_lines(lines);
-  vtp.add_point_vectors("displacement", disp, 2);
-  vtp.add_line_ints("spring_kind", kind);  // 0 member/panel/rod, 1 nail, 2 joint axial, 3 joint shear
-  vtp.add_line_ints("broken", broken);
-  vtp.add_line_scalars("force", force);
-  vtp.save(file);
-}
 
 void write_failures_svg(const shear_wall& w, const std::vector<shear_wall_failure>& failures,
                         const std::filesystem::path& file) {
@@ -130,92 +105,20 @@ void write_failures_svg(const shear_wall& w, const std::vector<shear_wall_failur
   c.save(file);
 }
 
-/// Everything of the run that is not in the model: checked or restored on --resume.
+/// Everything of the run that is not in the model: restored on --resume.
 struct run_record {
-  std::vector<double> settings;  // the options that define the run (must match on resume)
-  std::vector<double> t, d, ang, P, drag;
+  std::vector<shear_wall_sample> samples;  // the curve
   std::vector<shear_wall_failure> failures;
-  std::vector<double> snap_times;
-  int snapshot = 0;
-  std::uint64_t next_vtk = 0, last_snap_step = std::numeric_limits<std::uint64_t>::max();
+  edem_examples::snapshot_state snapshots;
+  /// The fields in the checkpoint, in order (edem_examples::record_writer / record_reader).
+  template <class IO>
+  void fields(IO& io) {
+    io.samples(samples).failures(failures).snapshots(snapshots);
+  }
 };
 
-constexpr std::string_view blob_tag = "edem examples/shear_wall run record v1";
-
-std::string to_blob(const run_record& r) {
-  edem::io::blob_writer w;
-  w.put_string(blob_tag).put_vector(r.settings);
-  w.put_vector(r.t).put_vector(r.d).put_vector(r.ang).put_vector(r.P).put_vector(r.drag);
-  w.put<std::uint64_t>(r.failures.size());
-  for (const auto& f : r.failures)
-    w.put(f.order).put(f.step).put(f.time).put(f.displacement).put(f.load).put(f.is_nail)
-        .put<std::uint64_t>(f.id).put(f.x).put(f.y).put(f.deformation);
-  w.put_vector(r.snap_times).put(r.snapshot).put(r.next_vtk).put(r.last_snap_step);
-  return w.bytes();
-}
-
-run_record from_blob(std::string_view bytes, const std::string& file) {
-  edem::io::blob_reader b(bytes, file + " (run record)");
-  if (b.get_string("tag") != blob_tag)
-    throw edem::io::checkpoint_error("checkpoint '" + file + "' was not written by this example");
-  run_record r;
-  r.settings = b.get_vector<double>("settings");
-  r.t = b.get_vector<double>("curve time");
-  r.d = b.get_vector<double>("curve displacement");
-  r.ang = b.get_vector<double>("curve angle");
-  r.P = b.get_vector<double>("curve load");
-  r.drag = b.get_vector<double>("curve drag");
-  const auto nf = b.get<std::uint64_t>("failure count");
-  if (nf > b.remaining()) throw edem::io::checkpoint_error("checkpoint '" + file + "': bad failure count");
-  for (std::uint64_t k = 0; k < nf; ++k) {
-    shear_wall_failure f;
-    f.order = b.get<int>("failure order");
-    f.step = b.get<std::uint64_t>("failure step");
-    f.time = b.get<double>("failure time");
-    f.displacement = b.get<double>("failure displacement");
-    f.load = b.get<double>("failure load");
-    f.is_nail = b.get<bool>("failure kind");
-    f.id = static_cast<std::size_t>(b.get<std::uint64_t>("failure id"));
-    f.x = b.get<double>("failure x");
-    f.y = b.get<double>("failure y");
-    f.deformation = b.get<double>("failure deformation");
-    r.failures.push_back(f);
-  }
-  r.snap_times = b.get_vector<double>("snapshot times");
-  r.snapshot = b.get<int>("snapshot count");
-  r.next_vtk = b.get<std::uint64_t>("next snapshot step");
-  r.last_snap_step = b.get<std::uint64_t>("last snapshot step");
-  const std::size_t n = r.t.size();
-  if (r.d.size() != n || r.ang.size() != n || r.P.size() != n || r.drag.size() != n ||
-      b.remaining() != 0 || r.snap_times.size() != static_cast<std::size_t>(std::max(r.snapshot, 0)))
-    throw edem::io::checkpoint_error("checkpoint '" + file + "': inconsistent run record");
-  return r;
-}
-
-std::string failure_line(const shear_wall_failure& f) {
-  char line[160];
-  std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%s,%zu,%.17g,%.17g\n", f.order, f.time,
-                f.displacement * 1e3, f.kind(), f.id, f.x, f.y);
-  return line;
-}
-
-/// Removes `--resume` (a flag: the shared parser takes only valued options) from argv.
-bool take_flag(int& argc, char** argv, std::string_view flag) {
-  bool found = false;
-  int k = 1;
-  for (int i = 1; i < argc; ++i) {
-    if (std::string_view(argv[i]) == flag) {
-      found = true;
-    } else {
-      argv[k++] = argv[i];
-    }
-  }
-  argc = k;
-  return found;
-}
-
 int run(int argc, char** argv) {
-  const bool resume = take_flag(argc, argv, "--resume");
+  const bool resume = edem_examples::take_flag(argc, argv, "--resume");
   shear_wall_params p;
   double d3_mm = p.nail_d3 * 1e3, cell_mm = p.cell * 1e3, spacing_mm = p.member_spacing * 1e3;
   double nail_mm = p.nail_spacing * 1e3, max_disp_mm = p.max_displacement * 1e3;
@@ -224,7 +127,8 @@ int run(int argc, char** argv) {
   int checkpoint_every = 0;
   edem::detail::cli cli("shear_wall",
                         "Plywood-sheathed shear wall (tie-rod set-up), monotonic loading:\n"
-                        "load vs displacement, failure sequence, characteristic values.",
+                        "load vs displacement, failure sequence, characteristic values.\n"
+                        "--resume (a flag) continues a run from OUT/checkpoint.edem.",
                         "results/shear_wall");
   cli.option("d3-mm", d3_mm, "CN50 nail fracture slip D3 [mm] (assumption, see params/paper.hpp)")
       .option("h", p.damping_h, "particle viscous damping factor h [-]")
@@ -235,8 +139,7 @@ int run(int argc, char** argv) {
       .option("rate-mm-per-s", rate_mm, "drive speed [mm/s]")
       .option("vtk-every", vtk_every, "VTK snapshot every N steps (0: none)")
       .option("checkpoint-every", checkpoint_every,
-              "save the run's state to OUT/checkpoint.edem every N steps (0: never); "
-              "--resume (a flag) continues from it");
+              "save the run's state to OUT/checkpoint.edem every N steps (0: never)");
   if (!cli.parse(argc, argv)) return 0;
   p.nail_d3 = d3_mm * 1e-3;
   p.cell = cell_mm * 1e-3;
@@ -245,30 +148,25 @@ int run(int argc, char** argv) {
   p.max_displacement = max_disp_mm * 1e-3;
   p.rate = rate_mm * 1e-3;
   if (vtk_every < 0) throw std::invalid_argument("option '--vtk-every': expected >= 0");
-  if (checkpoint_every < 0) throw std::invalid_argument("option '--checkpoint-every': expected >= 0");
 
   const auto out = cli.out();
+  edem_examples::run_settings settings;  // every option but --checkpoint-every
+  settings.add("--d3-mm", d3_mm).add("--h", p.damping_h).add("--cell-mm", cell_mm)
+      .add("--spacing-mm", spacing_mm).add("--nail-spacing-mm", nail_mm)
+      .add("--max-disp-mm", max_disp_mm).add("--rate-mm-per-s", rate_mm).add("--vtk-every", vtk_every);
+  const edem_examples::checkpointing ckpt(out, checkpoint_every, resume,
+                                          "edem examples/shear_wall run record v2", settings);
   edem::io::ensure_directory(out);
   const auto clock0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
 
   shear_wall wall(p);
   const std::uint64_t total = wall.total_steps();
-  const auto ckpt_path = out / "checkpoint.edem";
   run_record rec;
-  rec.settings = {d3_mm, p.damping_h, cell_mm, spacing_mm, nail_mm, max_disp_mm, rate_mm,
-                  static_cast<double>(vtk_every)};
-  if (resume) {
-    run_record saved = from_blob(edem::io::load_checkpoint(wall.model(), ckpt_path), ckpt_path.string());
-    if (saved.settings != rec.settings)
-      throw std::invalid_argument("--resume: " + ckpt_path.string() +
-                                  " was written with other options (--d3-mm, --h, --cell-mm, "
-                                  "--spacing-mm, --nail-spacing-mm, --max-disp-mm, "
-                                  "--rate-mm-per-s, --vtk-every): give the same ones");
-    rec = std::move(saved);
-    std::printf("resumed from %s at step %llu (t %.4f s, %zu samples, %zu failures)\n",
-                ckpt_path.string().c_str(), static_cast<unsigned long long>(wall.model().step_count()),
-                wall.model().time(), rec.t.size(), rec.failures.size());
+  if (ckpt.resuming()) {
+    ckpt.resume(wall.model(), rec);
+    edem_examples::report_resume(ckpt.file(), wall.model(), rec.samples.size(), rec.failures.size(),
+                                 rec.snapshots.times.size());
   }
   std::printf("shear wall: %.0f x %.0f mm (centre-lines), %zu particles, %zu nails, %zu joints\n",
               p.width * 1e3, p.height * 1e3, wall.particle_count(), wall.nails().size(),
@@ -278,99 +176,42 @@ int run(int argc, char** argv) {
               static_cast<unsigned long long>(total), p.max_displacement * 1e3, p.rate * 1e3,
               p.damping_h);
 
+  // the files; a resumed run first writes them again up to the checkpoint
   edem::io::csv_writer curve_csv(out / "curve.csv",
                                  {"time_s", "displacement_mm", "angle_rad", "load_kN", "drag_kN"});
-  // failures.csv has a text column (kind), so it is written directly, one flushed line each
-  std::ofstream fail_csv(out / "failures.csv", std::ios::out | std::ios::trunc);
-  if (!fail_csv) throw std::runtime_error("cannot open " + (out / "failures.csv").string());
-  fail_csv << "order,time_s,displacement_mm,kind,id,x_m,y_m\n";
-  for (std::size_t k = 0; k < rec.t.size(); ++k)  // a resumed run: the rows up to the checkpoint
-    curve_csv.row(rec.t[k], rec.d[k] * 1e3, rec.ang[k], rec.P[k] * 1e-3, rec.drag[k] * 1e-3);
-  curve_csv.flush();
-  for (const auto& f : rec.failures) fail_csv << failure_line(f);
-  fail_csv << std::flush;
-  const auto vtk_dir = out / "vtk";
-  std::optional<edem::io::pvd_collection> pvd;
-  auto snap_name = [](int k) {
-    char name[32];
-    std::snprintf(name, sizeof name, "wall_%04d.vtp", k);
-    return std::string(name);
-  };
-  if (vtk_every > 0) {
-    edem::io::ensure_directory(vtk_dir);
-    pvd.emplace(out / "wall.pvd");
-    for (int k = 0; k < rec.snapshot; ++k)  // resumed: the snapshots written before
-      pvd->add(rec.snap_times[static_cast<std::size_t>(k)], vtk_dir / snap_name(k));
-  }
-  int& snapshot = rec.snapshot;
-  std::uint64_t& next_vtk = rec.next_vtk;
-  std::uint64_t& last_snap_step = rec.last_snap_step;
-  auto snap = [&](const shear_wall& w) {
-    const std::string name = snap_name(snapshot++);
-    write_vtk(w, vtk_dir / name);
-    pvd->add(w.model().time(), vtk_dir / name);
-    rec.snap_times.push_back(w.model().time());
-    last_snap_step = w.model().step_count();
-  };
-
-  std::vector<double>& t = rec.t;
-  std::vector<double>& d = rec.d;
-  std::vector<double>& ang = rec.ang;
-  std::vector<double>& P = rec.P;
-  std::vector<double>& drag = rec.drag;
-  std::uint64_t next_progress = 0;
-  const std::uint64_t tenth = std::max<std::uint64_t>(1, total / 10);
-  while (next_progress < wall.model().step_count()) next_progress += tenth;
-  auto on_sample = [&](const shear_wall& w, const shear_wall_sample& s) {
-    t.push_back(s.time);
-    d.push_back(s.displacement);
-    ang.push_back(s.angle);
-    P.push_back(s.load);
-    drag.push_back(s.drag);
+  const auto curve_row = [&](const shear_wall_sample& s) {
     curve_csv.row(s.time, s.displacement * 1e3, s.angle, s.load * 1e-3, s.drag * 1e-3);
-    if (pvd && s.step >= next_vtk) {
-      snap(w);
-      next_vtk += static_cast<std::uint64_t>(vtk_every);
-    }
-    if (s.step >= next_progress) {
-      next_progress += tenth;
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+  };
+  for (const auto& s : rec.samples) curve_row(s);
+  curve_csv.flush();
+  edem_examples::failure_log fail_csv(out / "failures.csv", "order,time_s,displacement_mm,kind,id,x_m,y_m",
+                                      false, rec.failures);
+  edem_examples::vtk_series<shear_wall> vtk(out, vtk_every, rec.snapshots);
+
+  edem_examples::progress progress(total, 10, wall.model().step_count(), clock0);
+  auto on_sample = [&](const shear_wall& w, const shear_wall_sample& s) {
+    rec.samples.push_back(s);
+    curve_row(s);
+    vtk.on_sample(w, s.step);
+    if (progress.due(s.step)) {
       std::printf("  %3.0f %%  t %6.2f s  A %7.2f mm  load %6.3f kN  drag %5.3f kN  failures %zu  (%.1f s)\n",
-                  100.0 * static_cast<double>(s.step) / static_cast<double>(total), s.time,
-                  s.displacement * 1e3, s.load * 1e-3, s.drag * 1e-3, rec.failures.size(), el);
+                  progress.percent(s.step), s.time, s.displacement * 1e3, s.load * 1e-3, s.drag * 1e-3,
+                  rec.failures.size(), progress.seconds());
       std::fflush(stdout);
     }
   };
-  const std::size_t failures_before = rec.failures.size();  // > 0 on a resumed run
-  auto on_failure = [&](const shear_wall&, const shear_wall_failure& wf) {
-    shear_wall_failure f = wf;
-    f.order += static_cast<int>(failures_before);  // the wall numbers from 1 since its build
-    rec.failures.push_back(f);
-    fail_csv << failure_line(f) << std::flush;
-  };
+  auto on_failure = [&](const shear_wall&, const shear_wall_failure& f) { fail_csv.add(f); };
   const std::uint64_t start_step = wall.model().step_count();
-  if (checkpoint_every == 0) {
-    wall.run(on_sample, on_failure);
-  } else {
-    const auto every = static_cast<std::uint64_t>(checkpoint_every);
-    while (wall.model().step_count() < total) {
-      const std::uint64_t k = wall.model().step_count();
-      const std::uint64_t next = std::min(total, (k / every + 1) * every);
-      wall.run(on_sample, on_failure, next - k);
-      curve_csv.flush();
-      if (wall.model().step_count() < total)
-        edem::io::save_checkpoint(wall.model(), ckpt_path, to_blob(rec));
-    }
-  }
-  const std::uint64_t steps = wall.model().step_count() - start_step;
-  if (pvd && last_snap_step != wall.model().step_count()) snap(wall);  // final shape
+  const std::uint64_t steps = ckpt.run(wall, on_sample, on_failure, curve_csv, rec);
+  vtk.finish(wall);  // the final shape
   curve_csv.close();
   fail_csv.close();
-  if (!fail_csv) throw std::runtime_error("writing failures.csv failed");
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
   const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   const auto& failures = rec.failures;
+  const edem_examples::sample_columns recorded(rec.samples);
+  const auto &d = recorded.displacement, &ang = recorded.angle, &P = recorded.load, &drag = recorded.drag;
   double max_drag = 0;
   for (const double v : drag) max_drag = std::max(max_drag, std::abs(v));
 
@@ -523,20 +364,10 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "shear_wall: characteristic values could not be evaluated: %s\n", error.c_str());
   }
   std::printf("\n  wrote %s/{summary.json, curve.csv, failures.csv, curve.svg, failures.svg%s}\n",
-              out.string().c_str(), pvd ? ", wall.pvd, vtk/" : "");
+              out.string().c_str(), vtk ? ", wall.pvd, vtk/" : "");
   return cv ? 0 : 1;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "shear_wall: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "shear_wall: error: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return edem_examples::guarded_main("shear_wall", argc, argv, run); }

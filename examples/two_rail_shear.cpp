@@ -16,6 +16,8 @@
 //      kg = 1 / slope (kg_fit.csv), compared with the lattice relation kg = t.
 //
 // Output directory: --out DIR (default results/two_rail_shear/).
+#include "example_main.hpp"
+
 #include <edem/detail/cli.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
@@ -26,8 +28,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <exception>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -210,14 +210,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "two_rail_shear: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "two_rail_shear: error: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return edem_examples::guarded_main("two_rail_shear", argc, argv, run); }

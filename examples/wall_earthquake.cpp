@@ -6,6 +6,12 @@
 //   wall_earthquake [RECORD --format at2|knet|jma|plain [--units U] [--component ns|ew|ud]]
 //                   [--pga-g A] [--top-mass-kg M] [--h H] [--quiet-s T] [--out DIR] ...
 //
+// Options (--help shows the defaults): the record RECORD, --format, --units, --component,
+// --pga-g, --noise-s and --seed (the synthetic record), --quiet-s; the wall --top-mass-kg,
+// --h (particle damping), --d3-mm, --cell-mm, --spacing-mm, --nail-spacing-mm (larger
+// values: a quick, coarse wall); --collapse-angle-inv N, --sample-ms, --vtk-every N (0: no
+// snapshots); --checkpoint-every N and --resume (below); --out DIR.
+//
 // Without RECORD: a synthetic record (filtered noise, seed 1, 20 s). --pga-g defaults to
 // 1.2 g (applied to a file record too; 0 keeps a file's own scale): chosen so that the demo
 // shows the first nail failures (at 0.8 g the default wall peaks at 1/30 rad and nothing
@@ -29,10 +35,11 @@
 // nails' hysteresis adds to it at larger amplitudes.
 //
 // Collapse criterion (documented choice): the wall is reported collapsed when its peak top
-// drift angle |drift| / height reaches `--collapse-angle` (default 1/10 rad, a common collapse
-// limit of shaking-table studies of Japanese timber houses; the evaluation limit of the
-// static test is 1/15 rad) or when every nail has failed. The run stops early at
-// 2 x collapse-angle (the model without P-delta means nothing further). Residual drift: the
+// drift angle |drift| / height reaches 1 / `--collapse-angle-inv` (default 1/10 rad, a
+// common collapse limit of shaking-table studies of Japanese timber houses; the evaluation
+// limit of the static test is 1/15 rad) or when every nail has failed. The run stops early
+// at twice the collapse angle, tested every 10000 steps (the model without P-delta means
+// nothing further). Residual drift: the
 // mean drift over the last second of the run (the record is followed by `--quiet-s` s of
 // zero acceleration, default 5 s, so the wall settles).
 //
@@ -44,29 +51,39 @@
 //                  record, run data
 //   drift.svg      drift angle and (scaled) ground acceleration against time
 //   wall.pvd + vtk/wall_*.vtp  snapshots every --vtk-every steps (0: none)
+//   checkpoint.edem  with --checkpoint-every N: the run's state every N steps (atomic)
+//
+// Restart: `--checkpoint-every N` saves the complete state (model, drift samples, failures,
+// peak drift, snapshot bookkeeping, every option but --checkpoint-every and a fingerprint of
+// the record as applied) to DIR/checkpoint.edem every N steps, atomically; the record's
+// position is the model's time. `--resume` (a flag; same --out and the same options, else it
+// stops with an error naming the options that differ, or the record data if the file
+// changed) loads it and continues: drift.csv, failures.csv and wall.pvd are rewritten up to
+// the checkpoint and continued, so a run killed at any point and resumed gives the same files
+// as an unbroken run (ctest demo.resume.wall_earthquake checks it).
+#include "example_main.hpp"
+#include "wall_run.hpp"
+
 #include <edem/detail/cli.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
 #include <edem/io/ground_motion.hpp>
 #include <edem/io/json.hpp>
 #include <edem/io/svg.hpp>
-#include <edem/io/vtk.hpp>
 #include <edem/laws/trilinear.hpp>
 #include <edem/loading/ground_motion.hpp>
 #include <edem/loading/synthetic.hpp>
 #include <edem/specimens/shear_wall.hpp>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <exception>
-#include <fstream>
-#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -78,40 +95,12 @@ using edem::specimens::shear_wall_failure;
 using edem::specimens::shear_wall_params;
 using edem::specimens::shear_wall_sample;
 
-void write_vtk(const wall_type& w, const std::filesystem::path& file) {
-  const auto& m = w.model();
-  const auto& pt = m.particles();
-  std::vector<std::array<std::size_t, 2>> lines;
-  std::vector<int> kind, broken;
-  std::vector<double> force;
-  auto add_store = [&](const auto& st, int k) {
-    for (std::size_t s = 0; s < st.size(); ++s) {
-      lines.push_back({static_cast<std::size_t>(st.nodes[s][0]), static_cast<std::size_t>(st.nodes[s][1])});
-      kind.push_back(k);
-      broken.push_back(st.broken[s] ? 1 : 0);
-      force.push_back(st.force[s]);
-    }
-  };
-  add_store(m.springs<wall_type::normal>(), 0);
-  add_store(m.springs<wall_type::nail_spring>(), 1);
-  add_store(m.springs<wall_type::joint_axial>(), 2);
-  add_store(m.springs<wall_type::joint_shear>(), 3);
-  std::vector<double> disp(pt.x.size());
-  for (std::size_t r = 0; r < pt.x.size(); ++r) disp[r] = pt.x[r] - pt.x0[r];
-  eio::vtk_polydata vtp(pt.x, 2);
-  vtp.set_lines(lines);
-  vtp.add_point_vectors("displacement", disp, 2);
-  vtp.add_line_ints("spring_kind", kind);  // 0 member/panel, 1 nail, 2 joint axial, 3 joint shear
-  vtp.add_line_ints("broken", broken);
-  vtp.add_line_scalars("force", force);
-  vtp.save(file);
-}
-
 struct record_options {
   std::optional<std::filesystem::path> record;
   std::optional<eio::record_format> format;
   std::optional<ld::accel_unit> unit;
   eio::jma_component component = eio::jma_component::ns;
+  std::string format_text, unit_text, component_text = "ns";  // as given (run settings)
 };
 
 /// Takes RECORD and the string options out of argv (cli.hpp handles only numeric ones).
@@ -123,10 +112,10 @@ std::vector<char*> split_args(int argc, char** argv, record_options& r) {
       if (k + 1 >= argc) throw std::invalid_argument("option '" + a + "' needs a value");
       return argv[++k];
     };
-    if (a == "--format") r.format = eio::parse_record_format(value());
-    else if (a == "--units") r.unit = ld::parse_accel_unit(value());
+    if (a == "--format") r.format = eio::parse_record_format(r.format_text = value());
+    else if (a == "--units") r.unit = ld::parse_accel_unit(r.unit_text = value());
     else if (a == "--component") {
-      const std::string v = value();
+      const std::string v = r.component_text = value();
       if (v == "ns" || v == "NS") r.component = eio::jma_component::ns;
       else if (v == "ew" || v == "EW") r.component = eio::jma_component::ew;
       else if (v == "ud" || v == "UD") r.component = eio::jma_component::ud;
@@ -143,19 +132,47 @@ std::vector<char*> split_args(int argc, char** argv, record_options& r) {
   return rest;
 }
 
+/// Everything of the run that is not in the model: restored on --resume. (The record's
+/// position is the model's time.)
+struct run_record {
+  std::vector<shear_wall_sample> samples;  // the drift history (displacement: A's drift)
+  std::vector<shear_wall_failure> failures;
+  edem_examples::snapshot_state snapshots;
+  double peak = 0, t_peak = 0;  // m, s: the largest |drift| so far and when
+  /// The fields in the checkpoint, in order (edem_examples::record_writer / record_reader).
+  template <class IO>
+  void fields(IO& io) {
+    io.samples(samples).failures(failures).snapshots(snapshots).value(peak).value(t_peak);
+  }
+};
+
+/// A fingerprint of the record as applied (after scaling): a resumed run must shake the wall
+/// with the same one, also when the record file was changed in between.
+std::string record_fingerprint(const ld::ground_motion& g) {
+  edem::io::blob_writer w;
+  w.put_vector(g.time).put_vector(g.accel);
+  char hex[24];
+  std::snprintf(hex, sizeof hex, "%016llx",
+                static_cast<unsigned long long>(edem::io::ckpt_detail::fnv1a64_of(w.bytes())));
+  return hex;
+}
+
 int run(int argc, char** argv) {
+  const bool resume = edem_examples::take_flag(argc, argv, "--resume");
   record_options ro;
   auto args = split_args(argc, argv, ro);
   shear_wall_params p;
   double pga_g = 1.2, quiet = 5.0, collapse_inv = 10.0, sample_ms = 5.0;
   double top_mass = 2000.0, d3_mm = p.nail_d3 * 1e3, noise_s = 20.0;
+  double cell_mm = p.cell * 1e3, spacing_mm = p.member_spacing * 1e3, nail_mm = p.nail_spacing * 1e3;
   p.damping_h = 0.0003;  // ~5 % of critical in the sway mode (see the file comment)
-  int vtk_every = 100000, seed = 1;
+  int vtk_every = 100000, seed = 1, checkpoint_every = 0;
   edem::detail::cli cli("wall_earthquake",
                         "Shear wall with a storey mass under a ground-motion record (relative\n"
                         "coordinates, uniform base excitation). Positional RECORD and\n"
                         "--format at2|knet|jma|plain, --units g|gal|m/s^2, --component ns|ew|ud\n"
-                        "select a record file; without RECORD a synthetic filtered-noise record.",
+                        "select a record file; without RECORD a synthetic filtered-noise record.\n"
+                        "--resume (a flag) continues a run from OUT/checkpoint.edem.",
                         "results/wall_earthquake");
   cli.option("pga-g", pga_g, "scale the record to this PGA [g] (0: as read)")
       .option("top-mass-kg", top_mass, "storey mass on the beam [kg]")
@@ -164,9 +181,14 @@ int run(int argc, char** argv) {
       .option("collapse-angle-inv", collapse_inv, "collapse at drift angle 1/N rad")
       .option("sample-ms", sample_ms, "drift sampling interval [ms]")
       .option("d3-mm", d3_mm, "CN50 nail fracture slip D3 [mm]")
+      .option("cell-mm", cell_mm, "panel lattice cell size (largest side) [mm]")
+      .option("spacing-mm", spacing_mm, "frame particle spacing (largest) [mm]")
+      .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]")
       .option("noise-s", noise_s, "duration of the synthetic record [s]")
       .option("seed", seed, "seed of the synthetic record")
-      .option("vtk-every", vtk_every, "VTK snapshot every N steps (0: none)");
+      .option("vtk-every", vtk_every, "VTK snapshot every N steps (0: none)")
+      .option("checkpoint-every", checkpoint_every,
+              "save the run's state to OUT/checkpoint.edem every N steps (0: never)");
   if (!cli.parse(static_cast<int>(args.size()), args.data())) return 0;
   if (!(quiet >= 0 && collapse_inv >= 1 && sample_ms > 0 && top_mass >= 0 && pga_g >= 0 && vtk_every >= 0))
     throw std::invalid_argument("options: expected quiet-s >= 0, collapse-angle-inv >= 1, sample-ms > 0, "
@@ -183,6 +205,9 @@ int run(int argc, char** argv) {
   const double t_record_end = g.time.back();
 
   p.nail_d3 = d3_mm * 1e-3;
+  p.cell = cell_mm * 1e-3;
+  p.member_spacing = spacing_mm * 1e-3;
+  p.nail_spacing = nail_mm * 1e-3;
   p.loading_rod = false;
   p.tie_rod_right = true;
   p.top_mass = top_mass;
@@ -190,6 +215,16 @@ int run(int argc, char** argv) {
   p.rate = 1.0;  // samples every record_interval / rate seconds
   p.record_interval = sample_ms * 1e-3;
   const auto out = cli.out();
+  edem_examples::run_settings settings;  // every option but --checkpoint-every
+  settings.add("RECORD", ro.record ? ro.record->string() : "(synthetic)").add("--format", ro.format_text)
+      .add("--units", ro.unit_text).add("--component", ro.component_text).add("--pga-g", pga_g)
+      .add("--noise-s", noise_s).add("--seed", seed).add("--quiet-s", quiet)
+      .add("record data (fingerprint of the samples applied)", record_fingerprint(g))
+      .add("--top-mass-kg", top_mass).add("--h", p.damping_h).add("--collapse-angle-inv", collapse_inv)
+      .add("--sample-ms", sample_ms).add("--d3-mm", d3_mm).add("--cell-mm", cell_mm)
+      .add("--spacing-mm", spacing_mm).add("--nail-spacing-mm", nail_mm).add("--vtk-every", vtk_every);
+  const edem_examples::checkpointing ckpt(out, checkpoint_every, resume,
+                                          "edem examples/wall_earthquake run record v1", settings);
   eio::ensure_directory(out);
   const auto clock0 = std::chrono::steady_clock::now();
 
@@ -198,79 +233,59 @@ int run(int argc, char** argv) {
   wall.model().set_ground_acceleration([ag](double t) { return edem::vec<double, 2>(ag(t), 0.0); });
   const std::uint64_t total = wall.total_steps();
   const double H = p.height, collapse = 1.0 / collapse_inv;
+  run_record rec;
+  if (ckpt.resuming()) {
+    ckpt.resume(wall.model(), rec);
+    edem_examples::report_resume(ckpt.file(), wall.model(), rec.samples.size(), rec.failures.size(),
+                                 rec.snapshots.times.size());
+  }
   std::fprintf(stderr,
                "wall earthquake: %s, %zu samples, PGA %.3f g, %.1f s + %.1f s quiet; storey mass %.0f kg; "
                "%zu particles, dt %.3g s, %llu steps\n",
                g.name.c_str(), g.time.size(), ld::pga(g) / ld::standard_gravity, ld::duration(g), quiet,
                top_mass, wall.particle_count(), wall.dt(), static_cast<unsigned long long>(total));
 
+  // the files; a resumed run first writes them again up to the checkpoint
   eio::csv_writer drift_csv(out / "drift.csv", {"time_s", "ground_accel_m_per_s2", "drift_mm", "drift_angle_rad"});
-  std::ofstream fail_csv(out / "failures.csv", std::ios::out | std::ios::trunc);
-  if (!fail_csv) throw std::runtime_error("cannot open " + (out / "failures.csv").string());
-  fail_csv << "order,time_s,drift_mm,kind,id,x_m,y_m\n" << std::flush;
-  const auto vtk_dir = out / "vtk";
-  std::optional<eio::pvd_collection> pvd;
-  if (vtk_every > 0) {
-    eio::ensure_directory(vtk_dir);
-    pvd.emplace(out / "wall.pvd");
-  }
-  int snapshot = 0;
-  std::uint64_t next_vtk = 0, last_snap = std::numeric_limits<std::uint64_t>::max();
-  auto snap = [&](const wall_type& w) {
-    char name[32];
-    std::snprintf(name, sizeof name, "wall_%04d.vtp", snapshot++);
-    write_vtk(w, vtk_dir / name);
-    pvd->add(w.model().time(), vtk_dir / name);
-    last_snap = w.model().step_count();
+  const auto drift_row = [&](const shear_wall_sample& s) {
+    drift_csv.row(s.time, ag(s.time), s.displacement * 1e3, s.angle);
   };
+  for (const auto& s : rec.samples) drift_row(s);
+  drift_csv.flush();
+  edem_examples::failure_log fail_csv(out / "failures.csv", "order,time_s,drift_mm,kind,id,x_m,y_m", false,
+                                      rec.failures);
+  edem_examples::vtk_series<wall_type> vtk(out, vtk_every, rec.snapshots);
 
-  std::vector<double> t, drift, gacc;
-  double peak = 0, t_peak = 0;
-  std::uint64_t next_progress = 0;
-  const std::uint64_t tenth = std::max<std::uint64_t>(1, total / 10);
+  edem_examples::progress progress(total, 10, wall.model().step_count(), clock0);
   auto on_sample = [&](const wall_type& w, const shear_wall_sample& s) {
-    t.push_back(s.time);
-    drift.push_back(s.displacement);
-    gacc.push_back(ag(s.time));
-    drift_csv.row(s.time, gacc.back(), s.displacement * 1e3, s.angle);
-    if (std::abs(s.displacement) > peak) {
-      peak = std::abs(s.displacement);
-      t_peak = s.time;
+    rec.samples.push_back(s);
+    drift_row(s);
+    if (std::abs(s.displacement) > rec.peak) {
+      rec.peak = std::abs(s.displacement);
+      rec.t_peak = s.time;
     }
-    if (pvd && s.step >= next_vtk) {
-      snap(w);
-      next_vtk += static_cast<std::uint64_t>(vtk_every);
-    }
-    if (s.step >= next_progress) {
-      next_progress += tenth;
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+    vtk.on_sample(w, s.step);
+    if (progress.due(s.step))
       std::fprintf(stderr, "  %3.0f %%  t %6.2f s  drift %8.2f mm  failures %zu  (%.1f s)\n",
-                   100.0 * static_cast<double>(s.step) / static_cast<double>(total), s.time,
-                   s.displacement * 1e3, w.failures().size(), el);
-    }
+                   progress.percent(s.step), s.time, s.displacement * 1e3, rec.failures.size(),
+                   progress.seconds());
   };
-  auto on_failure = [&](const wall_type& w, const shear_wall_failure& f) {
-    char line[200];
-    std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%s,%zu,%.17g,%.17g\n", f.order, f.time,
-                  w.sample().displacement * 1e3, f.kind(), f.id, f.x, f.y);
-    fail_csv << line << std::flush;
-  };
-  std::uint64_t steps = 0;
-  bool stopped = false;
+  auto on_failure = [&](const wall_type&, const shear_wall_failure& f) { fail_csv.add(f); };
+  // the run stops early at twice the collapse angle, tested every `chunk` steps
   const std::uint64_t chunk = 10000;
-  while (wall.model().step_count() < total) {
-    steps += wall.run(on_sample, on_failure, chunk);
-    if (peak / H >= 2 * collapse) {
-      stopped = true;
-      break;
-    }
-  }
-  if (pvd && last_snap != wall.model().step_count()) snap(wall);
+  const std::uint64_t start_step = wall.model().step_count();
+  const std::uint64_t steps = ckpt.run(wall, on_sample, on_failure, drift_csv, rec, chunk,
+                                       [&] { return rec.peak / H >= 2 * collapse; });
+  const bool stopped = wall.model().step_count() < total;
+  vtk.finish(wall);  // the final shape
   drift_csv.close();
   fail_csv.close();
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
 
-  const auto& failures = wall.failures();
+  const auto& failures = rec.failures;
+  const double peak = rec.peak, t_peak = rec.t_peak;
+  const edem_examples::sample_columns recorded(rec.samples);
+  const auto &t = recorded.time, &drift = recorded.displacement;
   std::size_t nails_failed = 0;
   for (const auto& f : failures) nails_failed += f.is_nail ? 1 : 0;
   const bool collapsed = peak / H >= collapse || nails_failed == wall.nails().size();
@@ -307,16 +322,21 @@ int run(int argc, char** argv) {
     fl.push_back(j);
   }
   s.set("failures", fl);
-  s.set("steps", steps).set("elapsed_s", elapsed).set("dt_s", wall.dt()).set("stable_dt_s", wall.stable_dt())
+  s.set("steps", wall.model().step_count()).set("steps_this_run", steps)
+      .set("resumed_from_step", start_step).set("elapsed_s", elapsed).set("dt_s", wall.dt())
+      .set("stable_dt_s", wall.stable_dt())
       .set("particles", wall.particle_count()).set("top_mass_kg", top_mass).set("damping_h", p.damping_h)
       .set("nail_law", "trilinear envelope (CN50) + slip_pinching").set("tie_rods", "both columns")
       .set("formulation", "relative coordinates: -m a_g on every particle, supports fixed, damping on relative velocity");
   s.save(out / "summary.json");
 
   {
-    std::vector<double> ang, gs;
+    std::vector<double> ang, gs, gacc;
     double gmax = 0;
-    for (const double a : gacc) gmax = std::max(gmax, std::abs(a));
+    for (const double tk : t) {
+      gacc.push_back(ag(tk));
+      gmax = std::max(gmax, std::abs(gacc.back()));
+    }
     double dmax = 0;
     for (const double d : drift) dmax = std::max(dmax, std::abs(d) / H);
     for (std::size_t k = 0; k < t.size(); ++k) {
@@ -342,20 +362,10 @@ int run(int argc, char** argv) {
               residual * 1e3, failures.size(),
               failures.empty() ? "-" : std::to_string(failures.front().time).c_str(), collapsed ? "yes" : "no");
   std::printf("  wrote %s/{drift.csv, failures.csv, summary.json, drift.svg%s}\n", out.string().c_str(),
-              pvd ? ", wall.pvd, vtk/" : "");
+              vtk ? ", wall.pvd, vtk/" : "");
   return 0;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "wall_earthquake: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "wall_earthquake: error: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return edem_examples::guarded_main("wall_earthquake", argc, argv, run); }

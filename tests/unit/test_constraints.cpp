@@ -42,6 +42,28 @@ TEST_CASE("constraints: a nodal load with a time factor accelerates as F(t)/m") 
   CHECK(m.particles().velocity(p)[0] == doctest::Approx(F0 * dt * dt * n * (n + 1) / (2 * mass)).epsilon(1e-12));
 }
 
+TEST_CASE("constraints: loads added during a run act from the next step, in either assembly") {
+  // two free particles; after 50 steps a constant load F0 on particle 1 and then a second
+  // one on particle 0 (added in that order, so the sorted order differs from the added
+  // order): from the step after each add, v grows by F dt / m per step (hand sum)
+  for (const auto a : {edem::assembly::buffered, edem::assembly::scatter}) {
+    const double dt = 0.01, F0 = 3.0, F1 = -5.0, mass = 2.0;
+    free_model m(dt);
+    const auto p0 = m.add_particle(V(0, 0), mass);
+    const auto p1 = m.add_particle(V(1, 0), mass);
+    m.set_assembly(a);
+    m.run(50);
+    m.add_load(p1, V(F0, 0));
+    m.run(10);
+    m.add_load(p0, V(0, F1));
+    m.add_load(p1, V(F0, 0));  // a second load on the same particle adds
+    m.run(20);
+    CHECK(m.particles().velocity(p1)[0] == doctest::Approx(F0 * dt * (10 + 2 * 20) / mass).epsilon(1e-12));
+    CHECK(m.particles().velocity(p0)[1] == doctest::Approx(F1 * dt * 20 / mass).epsilon(1e-12));
+    CHECK(m.particles().velocity(p0)[0] == 0.0);
+  }
+}
+
 TEST_CASE("constraints: a one-sided roller stops a falling particle and lets it leave") {
   free_model m(0.01);
   const auto p = m.add_particle(V(0, 1), 1.0);

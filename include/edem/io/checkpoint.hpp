@@ -590,7 +590,7 @@ std::string restore_checkpoint(Model& m, std::string_view bytes, const std::stri
     const auto damping_before = pm.damping;
     const auto stores_before = m.stores();
     try {
-      m.evaluate_forces();
+      m.prepare();
     } catch (...) {
       pm.f = f_before;
       pm.damping = damping_before;

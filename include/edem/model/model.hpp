@@ -175,7 +175,7 @@ class model {
     check_particle(i, "load particle index");
     detail::require(detail::is_finite(force), "nodal load [N]", force, "finite components");
     m_loads.push_back({i, force, std::move(factor)});
-    m_dirty = true;  // the buffered assembly keeps the loads sorted by particle
+    m_loads_dirty = true;  // the buffered assembly keeps the loads sorted by particle
   }
 
   /// Gravitational acceleration [m/s^2] acting on every particle (m g).
@@ -328,7 +328,7 @@ class model {
   /// One explicit step, phases in the method's order (DESIGN.md section 3).
   template <class Observer = null_observer>
   void step(Observer& observer) {
-    if (m_dirty) prepare();
+    prepare();
     constexpr bool damped = Damping::per_particle;
     const S t_forces = Integrator::forces_at_end ? m_time + m_dt : m_time;
 
@@ -378,8 +378,20 @@ class model {
   /// Forces at the current positions without stepping (clears and refills particles.f).
   /// Law history is advanced as in a step, so use it on elastic models or copies.
   void evaluate_forces() {
-    if (m_dirty) prepare();
+    prepare();
     compute_forces(m_time);
+  }
+
+  /// Builds now what the first step after a change builds anyway: damping coefficients,
+  /// the stable time-step check (throws std::domain_error for an unstable dt), incidence
+  /// lists and buffers, the loads' order. Does nothing when nothing changed; after
+  /// add_load only the loads are re-sorted. Call it to get the dt error up front, or
+  /// before restoring a checkpoint (io/checkpoint.hpp).
+  void prepare() {
+    if (m_dirty)
+      rebuild();
+    else if (m_loads_dirty)
+      sort_loads();
   }
 
  private:
@@ -463,11 +475,8 @@ class model {
     return c;
   }
 
-  /// Derived data that depends on topology, masses, damping and dt; run before a step
-  /// whenever any of those changed.
-  void prepare() {
-    compute_damping_coefficients();
-    m_block_nonfinite.assign((m_particles.mass.size() + block_size - 1) / block_size, 0);
+  /// The loads in particle order (stable), for the buffered assembly's particle blocks.
+  void sort_loads() {
     m_load_order.resize(m_loads.size());
     for (std::size_t n = 0; n < m_loads.size(); ++n) m_load_order[n] = n;
     std::stable_sort(m_load_order.begin(), m_load_order.end(), [&](std::size_t a, std::size_t b) {
@@ -477,6 +486,14 @@ class model {
     for (std::size_t n = 0; n < m_loads.size(); ++n)
       m_load_particle[n] = static_cast<std::size_t>(m_loads[m_load_order[n]].i);
     m_load_now.assign(m_loads.size(), vector::Zero());
+    m_loads_dirty = false;
+  }
+
+  /// Derived data that depends on topology, masses, damping, dt and threads (prepare()).
+  void rebuild() {
+    compute_damping_coefficients();
+    m_block_nonfinite.assign((m_particles.mass.size() + block_size - 1) / block_size, 0);
+    sort_loads();
     m_spring_total = 0;
     for_each_store([&](auto& st) {
       st.prepare_buffers(m_particles.mass.size(), static_cast<std::size_t>(m_threads));
@@ -769,7 +786,8 @@ class model {
   S m_time{0};
   std::uint64_t m_step = 0;
   std::size_t m_broken = 0;
-  bool m_dirty = true;
+  bool m_dirty = true;        ///< rebuild() before the next step
+  bool m_loads_dirty = false;  ///< sort_loads() before the next step
   bool m_allow_unstable_dt = false;
   bool m_has_gravity = false;
   assembly m_assembly = assembly::buffered;
