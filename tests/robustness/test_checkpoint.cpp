@@ -183,6 +183,23 @@ TEST_CASE("checkpoint: a checkpoint of another model is refused, the model uncha
   shear_wall d(damped);
   edem_test::expect_error<io::checkpoint_error>([&] { io::restore_checkpoint(d.model(), bytes); },
                                                 {"fingerprint"});
+  // same springs, other supports or loads (model::describe_setup)
+  shear_wall e(fast_wall());
+  e.model().add_roller(0, 1, -1.0, edem::roller_side::above_min);  // one more support
+  edem_test::expect_error<io::checkpoint_error>([&] { io::restore_checkpoint(e.model(), bytes); },
+                                                {"fingerprint"});
+  shear_wall g(fast_wall());
+  g.model().add_load(0, {1.0, 0.0});  // one more nodal load
+  edem_test::expect_error<io::checkpoint_error>([&] { io::restore_checkpoint(g.model(), bytes); },
+                                                {"fingerprint"});
+  shear_wall h(fast_wall());
+  h.model().set_gravity({0.0, -9.81});  // gravity switched on
+  edem_test::expect_error<io::checkpoint_error>([&] { io::restore_checkpoint(h.model(), bytes); },
+                                                {"fingerprint"});
+  // and the unchanged wall still accepts it (the cases above differ only in the setup)
+  shear_wall same(fast_wall());
+  io::restore_checkpoint(same.model(), bytes);
+  CHECK(same.model().step_count() == 10);
 }
 
 TEST_CASE("checkpoint: another format or library version, scalar size or dimension is refused") {
@@ -194,8 +211,11 @@ TEST_CASE("checkpoint: another format or library version, scalar size or dimensi
     return s;
   };
   shear_wall b(fast_wall());
+  const std::string newer = "format version = " + std::to_string(io::checkpoint_format_version + 1);
+  const std::string current = "reads version " + std::to_string(io::checkpoint_format_version);
   edem_test::expect_error<io::checkpoint_error>(
-      [&] { io::restore_checkpoint(b.model(), patched(8, 2)); }, {"format version = 2", "reads version 1"});
+      [&] { io::restore_checkpoint(b.model(), patched(8, io::checkpoint_format_version + 1)); },
+      {newer.c_str(), current.c_str()});
   edem_test::expect_error<io::checkpoint_error>(
       [&] { io::restore_checkpoint(b.model(), patched(12, 9)); }, {"written by edem 9.", "this is edem"});
   edem_test::expect_error<io::checkpoint_error>(

@@ -43,24 +43,37 @@ TEST_CASE("constraints: a nodal load with a time factor accelerates as F(t)/m") 
 }
 
 TEST_CASE("constraints: loads added during a run act from the next step, in either assembly") {
-  // two free particles; after 50 steps a constant load F0 on particle 1 and then a second
-  // one on particle 0 (added in that order, so the sorted order differs from the added
-  // order): from the step after each add, v grows by F dt / m per step (hand sum)
-  for (const auto a : {edem::assembly::buffered, edem::assembly::scatter}) {
+  // 600 free particles (three of the buffered assembly's 256-particle blocks); after 50
+  // steps a constant load on particle 550, then loads on particles 3 and 550 again (added
+  // out of particle order, in other blocks: the buffered assembly applies each block's loads
+  // from the list sorted by particle). From the step after each add, v grows by F dt / m
+  // per step (hand sum); every other particle stays at rest.
+  auto check = [](auto& m, edem::assembly a) {
     const double dt = 0.01, F0 = 3.0, F1 = -5.0, mass = 2.0;
-    free_model m(dt);
-    const auto p0 = m.add_particle(V(0, 0), mass);
-    const auto p1 = m.add_particle(V(1, 0), mass);
+    for (int i = 0; i < 600; ++i) m.add_particle(V(i, 0), mass);
     m.set_assembly(a);
     m.run(50);
-    m.add_load(p1, V(F0, 0));
+    m.add_load(550, V(F0, 0));
     m.run(10);
-    m.add_load(p0, V(0, F1));
-    m.add_load(p1, V(F0, 0));  // a second load on the same particle adds
+    m.add_load(3, V(0, F1));
+    m.add_load(550, V(F0, 0));  // a second load on the same particle adds
     m.run(20);
-    CHECK(m.particles().velocity(p1)[0] == doctest::Approx(F0 * dt * (10 + 2 * 20) / mass).epsilon(1e-12));
-    CHECK(m.particles().velocity(p0)[1] == doctest::Approx(F1 * dt * 20 / mass).epsilon(1e-12));
-    CHECK(m.particles().velocity(p0)[0] == 0.0);
+    CHECK(m.particles().velocity(550)[0] == doctest::Approx(F0 * dt * (10 + 2 * 20) / mass).epsilon(1e-12));
+    CHECK(m.particles().velocity(3)[1] == doctest::Approx(F1 * dt * 20 / mass).epsilon(1e-12));
+    CHECK(m.particles().velocity(3)[0] == 0.0);
+    double others = 0;
+    for (int i = 0; i < 600; ++i)
+      if (i != 3 && i != 550) others += m.particles().velocity(i).norm();
+    CHECK(others == 0.0);
+  };
+  for (const auto a : {edem::assembly::buffered, edem::assembly::scatter}) {
+    CAPTURE(static_cast<int>(a));
+    free_model cd(0.01);  // central difference: forces at the start of each step
+    check(cd, a);
+    // velocity Verlet: a step kicks with (F(t) + F(t + dt)) / 2, F(t) formed at the end of
+    // the previous step, so a load added between steps must enter that F(t) too
+    edem::model<double, 2, edem::no_damping, edem::velocity_verlet, normal> vv(0.01);
+    check(vv, a);
   }
 }
 

@@ -85,7 +85,7 @@ struct checkpoint_error : std::runtime_error {
 };
 
 /// Version of the file layout above; bumped whenever it changes.
-inline constexpr std::uint32_t checkpoint_format_version = 1;
+inline constexpr std::uint32_t checkpoint_format_version = 2;  ///< 2: fingerprint covers supports and loads
 inline constexpr std::array<char, 8> checkpoint_magic = {'E', 'D', 'E', 'M', 'C', 'K', 'P', 'T'};
 inline constexpr std::size_t checkpoint_header_size = 56;
 
@@ -393,14 +393,15 @@ struct store_state {
 /// 64-bit fingerprint of what a checkpoint cannot restore and must find unchanged: scalar
 /// type and dimension, the model type (damping policy, integrator, spring list), dt, the
 /// damping parameters, particle count, masses and initial positions, and per store its
-/// size, arity, type and the nodes, rest geometry and law parameters of every spring.
-/// Constraints, loads and prescribed motions are not visible through the model's public
-/// interface and are not included: rebuilding them identically is the caller's part.
+/// size, arity, type and the nodes, rest geometry and law parameters of every spring; the
+/// supports, loads and gravity (model::describe_setup). Time functions (prescribed motions,
+/// load factors, the ground acceleration) are code: only their presence is covered, so
+/// rebuilding them identically is the caller's part.
 template <class Model>
 std::uint64_t model_fingerprint(const Model& m) {
   using S = typename Model::scalar;
   ckpt_detail::fnv1a64 h;
-  h.text("edem model fingerprint v1");
+  h.text("edem model fingerprint v2");
   h.u64(sizeof(S));
   h.u64(static_cast<std::uint64_t>(Model::dim));
   h.text(typeid(Model).name());
@@ -410,6 +411,12 @@ std::uint64_t model_fingerprint(const Model& m) {
   const auto& p = m.particles();
   ckpt_detail::put_vector(buf, p.mass);
   ckpt_detail::put_vector(buf, p.x0);
+  m.describe_setup([&](char kind, auto i, int k, S value) {
+    ckpt_detail::put_leaf(buf, static_cast<std::uint8_t>(kind));
+    ckpt_detail::put_leaf(buf, static_cast<std::int64_t>(i));
+    ckpt_detail::put_leaf(buf, static_cast<std::int32_t>(k));
+    ckpt_detail::put_leaf(buf, value);
+  });
   h.bytes(buf.data(), buf.size());
   ckpt_detail::for_each_store(m, [&](const auto& st) {
     using St = std::decay_t<decltype(st)>;

@@ -2,12 +2,11 @@
 #pragma once
 /// `breakable<Law>`: the same constitutive law, declared as one that can break.
 ///
-/// The law itself never reports fracture; the adapter only sets `can_break = true` so that the
-/// spring store keeps (and checks) the broken flag of its springs: the store compiles the
-/// broken-spring skip away for laws with `can_break == false` (a cost-free hot loop), so a
-/// spring of such a law cannot be removed from outside. Use it for a component that must be
-/// removable together with its partner, e.g. the linear shear component of a frame joint
-/// (laws/frame_joint.hpp): spring<shear_component, breakable<linear>>.
+/// The law itself never reports fracture; the adapter only sets `can_break = true`, which
+/// declares that its springs get removed. Use it for a component that is removed together
+/// with its partner, e.g. the linear shear component of a frame joint (laws/frame_joint.hpp
+/// requires the declaration of both components): spring<shear_component, breakable<linear>>.
+/// (The spring store honours the broken flag of every spring, whatever its law.)
 ///
 /// Force, stiffness, energy and units are exactly the wrapped law's; once the adapter's state
 /// is marked broken it returns zero force and zero energy.

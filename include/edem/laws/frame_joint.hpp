@@ -29,9 +29,9 @@
 /// step's bookkeeping (broken = 1, force = 0), so from the next step on neither carries
 /// force, and it reports the partner's removal as a fracture_event (`partner_events`, and to
 /// a chained observer). Limitations of the stopgap: model::broken_count() does not count the
-/// partners; and both component laws must declare `can_break`, because the spring store skips
-/// broken springs only for such laws (its kernel compiles the check away otherwise): hence
-/// `breakable<linear>` for a linear component (breakable.hpp; enforced by a static_assert).
+/// partners; and both component laws must declare `can_break`, which states that their
+/// springs get removed: hence `breakable<linear>` for a linear component (breakable.hpp;
+/// enforced by a static_assert). The store itself honours the broken flag for every law.
 /// The hook proposed for the model (a link list consulted in fracture_bookkeeping, and a store
 /// that checks the broken flag whenever a spring can be removed from outside) makes this
 /// observer unnecessary.
@@ -68,8 +68,8 @@ class frame_joints {
   static_assert(std::is_same_v<typename ShearSpring::kinematics, shear_component>,
                 "edem::frame_joints: ShearSpring must use edem::shear_component kinematics");
   static_assert(AxialSpring::law::can_break && ShearSpring::law::can_break,
-                "edem::frame_joints: both component laws must be able to break (the spring store "
-                "skips broken springs only for such laws): wrap a law that cannot, e.g. "
+                "edem::frame_joints: both component laws must be declared able to break (a "
+                "component is removed when its partner breaks): wrap a law that cannot, e.g. "
                 "edem::breakable<edem::linear>");
 
  public:

@@ -250,6 +250,24 @@ class model {
   [[nodiscard]] std::size_t broken_count() const { return m_broken; }
   [[nodiscard]] const damping_params& damping() const { return m_damping; }
 
+  /// The supports and loads as numbers, for fingerprints (io/checkpoint.hpp): calls
+  /// put(kind, particle, coordinate, value) for every fixed ('f', value: the position),
+  /// prescribed ('p', 0), roller ('r' below_max / 'R' above_min, the bound) coordinate and
+  /// every nodal load component ('l', or 'L' with a time factor: the force), in the order
+  /// they were added, then gravity ('g', particle -1) and 'a' (-1, -1, 1 or 0) for whether a
+  /// ground acceleration is set. Time functions are code: only their presence shows.
+  template <class Put>
+  void describe_setup(Put&& put) const {
+    for (const auto& d : m_fixed) put('f', d.i, d.k, d.value);
+    for (const auto& d : m_prescribed) put('p', d.i, d.k, S(0));
+    for (const auto& r : m_rollers)
+      put(r.side == roller_side::below_max ? 'r' : 'R', r.i, r.k, r.bound);
+    for (const auto& l : m_loads)
+      for (int k = 0; k < D; ++k) put(l.factor ? 'L' : 'l', l.i, k, l.force[k]);
+    for (int k = 0; k < D; ++k) put('g', index_t(-1), k, m_gravity[k]);
+    put('a', index_t(-1), -1, m_ground ? S(1) : S(0));
+  }
+
   /// The clock and fracture count of a run, for checkpoint/restart (io/checkpoint.hpp):
   /// together with the particle arrays and the spring stores' state, broken and force
   /// arrays it is the whole mutable state of a model (loads and prescribed motions are
@@ -388,10 +406,21 @@ class model {
   /// add_load only the loads are re-sorted. Call it to get the dt error up front, or
   /// before restoring a checkpoint (io/checkpoint.hpp).
   void prepare() {
-    if (m_dirty)
+    if (m_dirty) {
       rebuild();
-    else if (m_loads_dirty)
+    } else if (m_loads_dirty) {
+      const std::size_t known = m_load_order.size();  // the loads of the last sort
       sort_loads();
+      if constexpr (Integrator::forces_at_end) {
+        // f(t) was formed at the end of the last step and starts the next one: add the new
+        // loads to it, as a full force evaluation at t would
+        for (std::size_t n = known; n < m_loads.size(); ++n) {
+          const auto& l = m_loads[n];
+          const S factor = l.factor ? l.factor(m_time) : S(1);
+          Eigen::Map<vector>(m_particles.f.data() + m_particles.offset(l.i)) += factor * l.force;
+        }
+      }
+    }
   }
 
  private:

@@ -184,18 +184,16 @@ struct spring_store {
       const bool alive = dead[s] == 0;
       bool intact = alive, snaps = false;
       S P;
+      state_type h = hist[s];
+      const law_response<S> r = Lw::evaluate(par[s], h, m.deformation);
+      if (alive) hist[s] = h;  // (an empty history: nothing to store)
       if constexpr (Lw::can_break) {
-        state_type h = hist[s];
-        const law_response<S> r = Lw::evaluate(par[s], h, m.deformation);
-        if (alive) hist[s] = h;
         snaps = alive & r.broken;
         intact = alive & !r.broken;
         any_broke |= snaps;
         dead[s] = snaps ? std::uint8_t(2) : dead[s];
-        P = r.force;
-      } else {
-        P = Lw::evaluate(par[s], hist[s], m.deformation).force;
       }
+      P = r.force;
       if constexpr (WithDashpot) {
         S rate = S(0);
         for (std::size_t a = 0; a < n_nodes; ++a) {
