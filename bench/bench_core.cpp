@@ -5,13 +5,14 @@
 // springs (bonds and angles), assembly, damping, integration, finite-state check. Counters:
 // ns_per_spring (step time / springs; shown as seconds with an SI prefix) and
 // springs_per_second. Variants are template or benchmark arguments of the same code:
-//   BM_lattice_step/<n>                    double, buffered assembly, 1 thread (the default)
+//   BM_lattice_step/<n>                    double, scatter assembly, 1 thread (the default)
 //   BM_lattice_step_float/<n>              scalar float
 //   BM_lattice_step_libm_atan2/<n>         angle springs with std::atan2 instead of rational
-//   BM_lattice_step_scatter/<n>            scatter assembly (serial only)
-//   BM_lattice_step_threads/<n>/<t>        buffered assembly on t OpenMP threads
-//   BM_lattice_order/<n>/<order>           spring order 0 as built, 1 sorted, 2 shuffled
-//   BM_kernel_<spring>/158                 one spring store's kernel alone
+//   BM_lattice_step_buffered/<n>           buffered assembly (per-spring slots + gather)
+//   BM_lattice_step_threads/<n>/<t>/<a>    t OpenMP threads, assembly a: 0 scatter, 1 buffered
+//   BM_lattice_order/<n>/<order>/<t>       spring order 0 as built, 1 sorted, 2 shuffled; t threads
+//   BM_kernel_<spring>/158                 one spring store alone: kernel + adding to the
+//                                          particles (the scatter assembly's pass)
 //   BM_damping_integration/158             damping + integration alone (per particle)
 //   BM_fracture_observer/158/<v>           0 no observer, 1 a fracture recorder attached
 //                                          (nothing breaks: the bookkeeping's cost)
@@ -42,7 +43,7 @@ using lattice_model = edem::model<S, 2, edem::mass_proportional, edem::central_d
 struct lattice_options {
   int n = 16;
   int threads = 1;
-  edem::assembly assembly = edem::assembly::buffered;
+  edem::assembly assembly = edem::assembly::scatter;
   edem::specimens::spring_order order = edem::specimens::spring_order::as_built;
 };
 
@@ -89,20 +90,22 @@ void BM_lattice_step_float(benchmark::State& state) { BM_lattice<float>(state, {
 void BM_lattice_step_libm_atan2(benchmark::State& state) {
   BM_lattice<double, angular_libm>(state, {});
 }
-void BM_lattice_step_scatter(benchmark::State& state) {
+void BM_lattice_step_buffered(benchmark::State& state) {
   lattice_options o;
-  o.assembly = edem::assembly::scatter;
+  o.assembly = edem::assembly::buffered;
   BM_lattice<double>(state, o);
 }
 void BM_lattice_step_threads(benchmark::State& state) {
   lattice_options o;
   o.threads = static_cast<int>(state.range(1));
+  o.assembly = state.range(2) == 0 ? edem::assembly::scatter : edem::assembly::buffered;
   BM_lattice<double>(state, o);
   state.counters["threads"] = static_cast<double>(o.threads);
 }
 void BM_lattice_order(benchmark::State& state) {
   lattice_options o;
   o.order = static_cast<edem::specimens::spring_order>(state.range(1));
+  o.threads = static_cast<int>(state.range(2));
   BM_lattice<double>(state, o);
 }
 
@@ -135,17 +138,20 @@ void BM_lattice_step_breakable(benchmark::State& state) {
   time_steps(state, m, springs, none);
 }
 
-/// One store's kernel alone (buffered compute pass) on the lattice's topology.
+/// One store alone on the lattice's topology: the scatter assembly's pass over it (the
+/// kernel chunk by chunk, each chunk's forces added to the particles).
 template <class Model, class Spring>
 void time_kernel(benchmark::State& state, Model& m) {
-  m.evaluate_forces();  // prepares the buffers
+  m.evaluate_forces();  // prepares the parts
   auto& store = m.template springs<Spring>();
   auto& p = m.particles();
   auto& breaks = store.thread_broken[0];
+  const auto all = [](edem::index_t) { return true; };
   for (auto _ : state) {
-    store.template compute<false>(p, 0, store.size(), breaks);
-    benchmark::DoNotOptimize(store.contribution.data());
+    store.template accumulate<false>(p, 0, store.size(), breaks, all);
+    benchmark::DoNotOptimize(p.f.data());
   }
+  if (!breaks.empty()) state.SkipWithError("a spring broke in a kernel benchmark");
   set_counters(state, store.size());
 }
 
@@ -210,16 +216,23 @@ void BM_integrate(benchmark::State& state) {
                          benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-/// Bytes the model stores per spring and per particle, buffers included: by size (the data
+/// Bytes the model stores per spring and per particle, buffers included (assembly 0 scatter,
+/// 1 buffered): by size (the data
 /// itself) and by capacity (what the vectors hold after growing one element at a time).
 void BM_memory(benchmark::State& state) {
   lattice_options o;
   o.n = static_cast<int>(state.range(0));
   std::size_t springs = 0;
+  o.assembly = state.range(1) == 0 ? edem::assembly::scatter : edem::assembly::buffered;
   auto m = make_lattice<double>(o, springs);
   m.step();
   for (auto _ : state) benchmark::DoNotOptimize(m.particles().x.data());
   const auto measure = [&](auto bytes) {
+    const auto runs_bytes = [&](const auto& lists) {
+      std::size_t b = 0;
+      for (const auto& list : lists) b += bytes(list);
+      return b;
+    };
     const auto& p = m.particles();
     const double particle_bytes = static_cast<double>(
         bytes(p.x) + bytes(p.v) + bytes(p.f) + bytes(p.mass) + bytes(p.inv_mass) +
@@ -230,7 +243,8 @@ void BM_memory(benchmark::State& state) {
           ((spring_bytes += static_cast<double>(
                 bytes(st.nodes) + bytes(st.reference) + bytes(st.params) + bytes(st.state) +
                 bytes(st.broken) + bytes(st.force) + bytes(st.dashpot) +
-                bytes(st.contribution) + bytes(st.incidence) + bytes(st.incidence_start))),
+                bytes(st.contribution) + bytes(st.incidence) + bytes(st.incidence_start) +
+                bytes(st.shared_out) + runs_bytes(st.part_runs) + runs_bytes(st.part_shared))),
            ...);
         },
         m.stores());
@@ -268,11 +282,13 @@ void BM_shear_wall_steps(benchmark::State& state) {
 BENCHMARK(BM_lattice_step)->Arg(16)->Arg(50)->Arg(158)->Arg(500);
 BENCHMARK(BM_lattice_step_float)->Arg(16)->Arg(50)->Arg(158)->Arg(500);
 BENCHMARK(BM_lattice_step_libm_atan2)->Arg(16)->Arg(50)->Arg(158)->Arg(500);
-BENCHMARK(BM_lattice_step_scatter)->Arg(16)->Arg(50)->Arg(158)->Arg(500);
+BENCHMARK(BM_lattice_step_buffered)->Arg(16)->Arg(50)->Arg(158)->Arg(500);
 BENCHMARK(BM_lattice_step_threads)
-    ->Args({16, 2})->Args({50, 2})->Args({158, 2})->Args({500, 2})->UseRealTime();
-BENCHMARK(BM_lattice_order)->Args({158, 0})->Args({158, 1})->Args({158, 2})
-    ->Args({500, 0})->Args({500, 1})->Args({500, 2});
+    ->Args({16, 2, 0})->Args({50, 2, 0})->Args({158, 2, 0})->Args({500, 2, 0})
+    ->Args({16, 2, 1})->Args({50, 2, 1})->Args({158, 2, 1})->Args({500, 2, 1})->UseRealTime();
+BENCHMARK(BM_lattice_order)->Args({158, 0, 1})->Args({158, 1, 1})->Args({158, 2, 1})
+    ->Args({500, 0, 1})->Args({500, 1, 1})->Args({500, 2, 1})
+    ->Args({158, 0, 2})->Args({158, 1, 2})->Args({158, 2, 2})->UseRealTime();
 BENCHMARK(BM_kernel_lattice<axial_linear>)->Name("BM_kernel_axial_linear")->Arg(158);
 BENCHMARK(BM_kernel_lattice<angular_linear>)->Name("BM_kernel_angular_linear")->Arg(158);
 BENCHMARK(BM_kernel_lattice<angular_libm>)->Name("BM_kernel_angular_libm_atan2")->Arg(158);
@@ -281,5 +297,5 @@ BENCHMARK(BM_kernel_joint<axial_pentalinear>)->Name("BM_kernel_axial_pentalinear
 BENCHMARK(BM_integrate<double>)->Name("BM_damping_integration")->Arg(158);
 BENCHMARK(BM_fracture_observer)->Args({158, 0})->Args({158, 1});
 BENCHMARK(BM_lattice_step_breakable)->Arg(158);
-BENCHMARK(BM_memory)->Arg(158)->Iterations(1);
+BENCHMARK(BM_memory)->Args({158, 0})->Args({158, 1})->Iterations(1);
 BENCHMARK(BM_shear_wall_steps)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);

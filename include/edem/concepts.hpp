@@ -19,9 +19,9 @@
 ///
 /// `evaluate` is called once per spring per step with the current deformation; it may
 /// update the history in `state` (hysteresis, fracture) and returns the force and whether
-/// the spring has broken in this call. The buffered kernel also calls it, on a copy of the
-/// history, for springs already broken and drops the result (a loop without branches
-/// vectorises), so it must not throw and must return for any d, including NaN. `initial_stiffness` sets damping
+/// the spring has broken in this call. The kernel (either assembly) also calls it, on a copy
+/// of the history, for springs already broken and drops the result (a loop without
+/// branches vectorises), so it must not throw and must return for any d, including NaN. `initial_stiffness` sets damping
 /// coefficients; `max_stiffness` bounds the stable time step.
 ///
 /// **Kinematics** turn node positions into the deformation d and its gradient dd/dx_node;

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
-// Deterministic parallel assembly (model.hpp, assembly::buffered): the same positions,
-// velocities and spring forces, bit for bit, after 1000 steps on 1 and on 2 threads, on the
-// benchmark lattice and on the shear wall while its nails break; and the variants of the
-// kernel (scatter assembly, std::atan2 angle springs, spring order, float) compute the same
-// forces as the default to within rounding.
+// Deterministic parallel assembly (model.hpp, both assemblies): the same positions,
+// velocities and spring forces, bit for bit, after 1000 steps on 1, 2 and 3 threads, on the
+// benchmark lattice (in every spring order), on a strip whose angle springs span three
+// threads' parts, and on the shear wall while its nails break; and the variants of the
+// kernel (buffered assembly, std::atan2 angle springs, spring order, float) compute the
+// same forces as the default to within rounding.
 #include <edem/edem.hpp>
 #include <edem/laws/pentalinear.hpp>
 #include <edem/laws/trilinear.hpp>
@@ -47,29 +48,109 @@ double relative_force_difference(const A& a, const B& b) {
 
 }  // namespace
 
-TEST_CASE("buffered assembly gives the same bits on 1 and 2 threads after 1000 lattice steps") {
-  lattice<double> one(0.002, {0.001}), two(0.002, {0.001});
-  build(one, 50);  // 1.45e4 springs: above default_parallel_min_springs, so two threads run
-  build(two, 50);
-  REQUIRE(one.springs<edem::spring<edem::axial, edem::linear>>().size() +
-              one.springs<edem::spring<edem::angular, edem::linear>>().size() >=
-          lattice<double>::default_parallel_min_springs);
-  // kick it so that the run is not a rest state: a seeded velocity field
+using lattice_axial = edem::spring<edem::axial, edem::linear>;
+using lattice_angular = edem::spring<edem::angular, edem::linear>;
+
+/// Runs `one` and `other` 1000 steps from the same seeded velocity field and requires the
+/// same bits, and a run that moved.
+template <class Model>
+void check_same_run(Model& one, Model& other) {
   for (std::size_t r = 0; r < one.particles().v.size(); ++r)
-    one.particles().v[r] = two.particles().v[r] = 0.05 * std::sin(0.37 * double(r));
-  two.set_threads(2);
+    one.particles().v[r] = other.particles().v[r] = 0.05 * std::sin(0.37 * double(r));
   one.run(1000);
-  two.run(1000);
-  if (!edem::detail::have_openmp) MESSAGE("built without OpenMP: both runs are serial");
-  CHECK(same_bits(one.particles().x, two.particles().x));
-  CHECK(same_bits(one.particles().v, two.particles().v));
-  CHECK(same_bits(one.springs<edem::spring<edem::angular, edem::linear>>().force,
-                  two.springs<edem::spring<edem::angular, edem::linear>>().force));
+  other.run(1000);
+  CHECK(same_bits(one.particles().x, other.particles().x));
+  CHECK(same_bits(one.particles().v, other.particles().v));
+  CHECK(same_bits(one.template springs<lattice_axial>().force,
+                  other.template springs<lattice_axial>().force));
+  CHECK(same_bits(one.template springs<lattice_angular>().force,
+                  other.template springs<lattice_angular>().force));
   // and the run did move: the comparison is not of two untouched arrays
   double moved = 0;
   for (std::size_t r = 0; r < one.particles().x.size(); ++r)
     moved = std::max(moved, std::abs(one.particles().x[r] - one.particles().x0[r]));
   CHECK(moved > 1e-3);
+}
+
+TEST_CASE("both assemblies give the same bits on 1, 2 and 3 threads after 1000 lattice steps") {
+  if (!edem::detail::have_openmp) MESSAGE("built without OpenMP: every run is serial");
+  for (const auto a : {edem::assembly::scatter, edem::assembly::buffered}) {
+    for (const int threads : {2, 3}) {
+      CAPTURE(static_cast<int>(a));
+      CAPTURE(threads);
+      lattice<double> one(0.002, {0.001}), more(0.002, {0.001});
+      build(one, 50);  // 1.45e4 springs: above default_parallel_min_springs: threads run
+      build(more, 50);
+      REQUIRE(one.springs<lattice_axial>().size() + one.springs<lattice_angular>().size() >=
+              lattice<double>::default_parallel_min_springs);
+      one.set_assembly(a);
+      more.set_assembly(a);
+      more.set_threads(threads);
+      more.prepare();
+      if (a == edem::assembly::scatter && edem::detail::have_openmp) {
+        // the parts meet: some springs span two of them and take the shared path
+        REQUIRE(more.springs<lattice_axial>().shared_out.size() > 0);
+        REQUIRE(more.springs<lattice_angular>().shared_out.size() > 0);
+      }
+      check_same_run(one, more);
+    }
+  }
+}
+
+TEST_CASE("scatter assembly: the same bits on 1 and 2 threads in every spring order") {
+  using order = edem::specimens::spring_order;
+  for (const auto o : {order::as_built, order::sorted, order::shuffled}) {
+    CAPTURE(static_cast<int>(o));
+    lattice<double> one(0.002, {0.001}), two(0.002, {0.001});
+    build(one, 50, o);
+    build(two, 50, o);
+    two.set_threads(2);
+    check_same_run(one, two);
+  }
+}
+
+TEST_CASE("scatter assembly: angle springs spanning three threads' parts") {
+  // three rows of 256 particles, one 256-particle block each, so three threads own a row
+  // each; every column's angle spring has its three nodes in three parts
+  lattice<double> one(0.002, {0.001}), three(0.002, {0.001});
+  for (auto* m : {&one, &three}) {
+    const auto id = [](int i, int j) { return static_cast<edem::index_t>(j * 256 + i); };
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 256; ++i)
+        m->add_particle({double(i) + 0.01 * std::sin(double(i + 7 * j)), double(j)}, 1.0);
+    const auto straight = edem::angular::from_angle<double>(edem::pi_v<double>);
+    // each store's springs within a row first, then those across rows (so that most of
+    // them are in long runs: otherwise the parts would be merged into one)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 256; ++i)
+        for (int d = 1; d <= 3; ++d)
+          if (i + d < 256)
+            m->add<lattice_axial>({id(i, j), id(i + d, j)}, {100.0 / d}, {double(d)});
+    for (int j = 0; j + 1 < 3; ++j)
+      for (int i = 0; i < 256; ++i)
+        m->add<lattice_axial>({id(i, j), id(i, j + 1)}, {100.0}, {1.0});
+    for (int j = 0; j < 3; ++j)
+      for (int i = 1; i + 1 < 256; ++i)
+        m->add<lattice_angular>({id(i - 1, j), id(i, j), id(i + 1, j)}, {10.0}, straight);
+    for (int i = 0; i < 256; ++i)
+      m->add<lattice_angular>({id(i, 0), id(i, 1), id(i, 2)}, {10.0}, straight);
+  }
+  three.set_threads(3, 0);
+  three.prepare();
+  if (edem::detail::have_openmp) {
+    const auto& st = three.springs<lattice_angular>();
+    REQUIRE(st.part_runs.size() == 3);
+    // a column spring (shared by all three parts) is in every part's runs
+    std::size_t column = 0;
+    while (st.nodes[column][0] / 256 == st.nodes[column][2] / 256) ++column;
+    for (const auto& runs : st.part_runs) {
+      bool found = false;
+      for (const auto& r : runs)
+        found = found || (r.begin <= column && column < r.end && r.shared != st.exclusive);
+      CHECK(found);
+    }
+  }
+  check_same_run(one, three);
 }
 
 TEST_CASE("the shear wall gives the same failures and bits on 1 and 2 threads") {
@@ -82,17 +163,22 @@ TEST_CASE("the shear wall gives the same failures and bits on 1 and 2 threads") 
   p.member_spacing = 0.300;
   p.max_displacement = 0.200;
   p.rate = 2.0;
-  edem::specimens::shear_wall a(p), b(p);
-  b.model().set_threads(2, 0);  // two threads even for this small model
-  a.run(nullptr, nullptr);
-  b.run(nullptr, nullptr);
-  REQUIRE(a.failures().size() > 0);
-  CHECK(a.failures().size() == b.failures().size());
-  for (std::size_t i = 0; i < std::min(a.failures().size(), b.failures().size()); ++i) {
-    CHECK(a.failures()[i].step == b.failures()[i].step);
-    CHECK(a.failures()[i].id == b.failures()[i].id);
+  for (const auto assembly : {edem::assembly::scatter, edem::assembly::buffered}) {
+    CAPTURE(static_cast<int>(assembly));
+    edem::specimens::shear_wall a(p), b(p);
+    a.model().set_assembly(assembly);
+    b.model().set_assembly(assembly);
+    b.model().set_threads(2, 0);  // two threads even for this small model
+    a.run(nullptr, nullptr);
+    b.run(nullptr, nullptr);
+    REQUIRE(a.failures().size() > 0);
+    CHECK(a.failures().size() == b.failures().size());
+    for (std::size_t i = 0; i < std::min(a.failures().size(), b.failures().size()); ++i) {
+      CHECK(a.failures()[i].step == b.failures()[i].step);
+      CHECK(a.failures()[i].id == b.failures()[i].id);
+    }
+    CHECK(same_bits(a.model().particles().x, b.model().particles().x));
   }
-  CHECK(same_bits(a.model().particles().x, b.model().particles().x));
 }
 
 TEST_CASE("kernel variants compute the default's forces to within rounding") {
@@ -108,11 +194,11 @@ TEST_CASE("kernel variants compute the default's forces to within rounding") {
   perturb(base);
   base.evaluate_forces();
 
-  SUBCASE("scatter assembly") {
+  SUBCASE("buffered assembly") {
     lattice<double> m(0.002, {0.001});
     build(m, n);
     perturb(m);
-    m.set_assembly(edem::assembly::scatter);
+    m.set_assembly(edem::assembly::buffered);
     m.evaluate_forces();
     CHECK(relative_force_difference(base, m) < 1e-13);
   }

@@ -31,6 +31,15 @@ inline int thread_id() {
 #endif
 }
 
+/// Threads of the current team (1 outside a parallel region or without OpenMP).
+inline int team_size() {
+#ifdef _OPENMP
+  return omp_get_num_threads();
+#else
+  return 1;
+#endif
+}
+
 /// Threads OpenMP would use by default (1 without OpenMP).
 inline int default_threads() {
 #ifdef _OPENMP

@@ -51,9 +51,14 @@ enum class roller_side {
 /// How spring forces become nodal forces (spring_store.hpp).
 enum class assembly {
   /// Each spring writes its nodal forces to its own slots, then each particle sums its
-  /// slots in spring order. Runs on any number of threads with bit-identical results.
+  /// slots in spring order (one sum per store, added to the force). Runs on any number of
+  /// threads with bit-identical results.
   buffered,
-  /// Each spring adds its forces straight to the particles (serial; threads are ignored).
+  /// The default. Springs are computed chunk by chunk and add their forces straight to the
+  /// particles, in spring order; on several threads each thread owns a contiguous part of
+  /// the particles and computes the springs touching it, those spanning two parts on both
+  /// sides (spring_store::prepare_parts). Bit-identical on any number of threads, less
+  /// memory and memory traffic than `buffered` (no per-spring slots, no incidence lists).
   scatter,
 };
 
@@ -175,7 +180,7 @@ class model {
     check_particle(i, "load particle index");
     detail::require(detail::is_finite(force), "nodal load [N]", force, "finite components");
     m_loads.push_back({i, force, std::move(factor)});
-    m_loads_dirty = true;  // the buffered assembly keeps the loads sorted by particle
+    m_loads_dirty = true;  // both assemblies keep the loads sorted by particle
   }
 
   /// Gravitational acceleration [m/s^2] acting on every particle (m g).
@@ -206,7 +211,8 @@ class model {
     m_dirty = true;
   }
 
-  /// Force assembly (default: buffered, which is deterministic on any thread count).
+  /// Force assembly (default: scatter). Either is deterministic on any thread count; the
+  /// two differ in the last bits (they sum a particle's forces in different groupings).
   void set_assembly(assembly a) {
     m_assembly = a;
     m_dirty = true;
@@ -214,7 +220,7 @@ class model {
   [[nodiscard]] assembly assembly_mode() const { return m_assembly; }
 
   /// Threads for the step's parallel phases (OpenMP; 1 = serial, the default). Results
-  /// do not depend on it with assembly::buffered. Without OpenMP any value runs serially.
+  /// do not depend on it, in either assembly. Without OpenMP any value runs serially.
   /// Models with fewer than `min_springs` springs step on one thread anyway (a fork and
   /// two barriers per step cost more than they save on small models; see
   /// default_parallel_min_springs).
@@ -361,14 +367,9 @@ class model {
       Integrator::template after_forces<damped>(m_particles, m_dt, b, e);
       m_block_nonfinite[b / block_size] = !all_finite(b, e);  // x is final here
     };
-    if (m_assembly == assembly::buffered) {
-      // forces (springs, body forces, loads) and, block by block as each block's forces
-      // are complete, damping + integration: one parallel region per step
-      assemble_buffered(t_forces, integrate);
-    } else {
-      compute_forces(t_forces);                       // clear, springs, external loads
-      for_particle_blocks(integrate);
-    }
+    // forces (springs, body forces, loads) and, block by block as each block's forces
+    // are complete, damping + integration: one parallel region per step
+    assemble(t_forces, integrate);
     apply_constraints();                              // fixed, prescribed, rollers at t+dt
     const std::uint64_t this_step = m_step;
     const S this_time = m_time;
@@ -504,7 +505,7 @@ class model {
     return c;
   }
 
-  /// The loads in particle order (stable), for the buffered assembly's particle blocks.
+  /// The loads in particle order (stable), for the assemblies' particle blocks.
   void sort_loads() {
     m_load_order.resize(m_loads.size());
     for (std::size_t n = 0; n < m_loads.size(); ++n) m_load_order[n] = n;
@@ -524,10 +525,23 @@ class model {
     m_block_nonfinite.assign((m_particles.mass.size() + block_size - 1) / block_size, 0);
     sort_loads();
     m_spring_total = 0;
-    for_each_store([&](auto& st) {
-      st.prepare_buffers(m_particles.mass.size(), static_cast<std::size_t>(m_threads));
-      m_spring_total += st.size();
-    });
+    for_each_store([&](auto& st) { m_spring_total += st.size(); });
+    if (m_assembly == assembly::buffered) {
+      for_each_store([&](auto& st) {
+        st.prepare_buffers(m_particles.mass.size(), static_cast<std::size_t>(m_threads));
+      });
+      m_part_bounds.assign({0, m_particles.mass.size()});
+    } else {
+      partition_particles();
+      std::size_t staged = 0;
+      for_each_store([&](auto& st) { staged += st.prepare_parts(m_part_bounds); });
+      // springs in an order unrelated to the particles' (e.g. shuffled) leave the parts
+      // short runs, which cost more than a second thread saves: step on one part then
+      if (m_part_bounds.size() > 2 && staged * max_staged_fraction > m_spring_total) {
+        m_part_bounds.assign({0, m_particles.mass.size()});
+        for_each_store([&](auto& st) { st.prepare_parts(m_part_bounds); });
+      }
+    }
     const S limit = stable_dt();
     if (!(m_dt <= limit) && !m_allow_unstable_dt) {
       throw std::domain_error("time step dt = " + detail::show(m_dt) +
@@ -601,22 +615,125 @@ class model {
 
   /// Clears and refills particles.f: springs, body forces, nodal loads (in that order).
   void compute_forces(S t) {
-    if (m_assembly == assembly::buffered) {
-      assemble_buffered(t, [](std::size_t, std::size_t) {});
-      return;
-    }
+    assemble(t, [](std::size_t, std::size_t) {});
+  }
+
+  /// The step's force phase in the chosen assembly, then after_block(begin, end) for each
+  /// block of particles once its forces are complete.
+  template <class AfterBlock>
+  void assemble(S t, AfterBlock&& after_block) {
     const bool body = m_has_gravity || static_cast<bool>(m_ground);
     const vector g = body ? body_acceleration(t) : vector::Zero();
-    std::fill(m_particles.f.begin(), m_particles.f.end(), S(0));
+    for (std::size_t n = 0; n < m_load_order.size(); ++n) {  // user functions: outside
+      const auto& l = m_loads[m_load_order[n]];
+      m_load_now[n] = l.factor ? vector(l.factor(t) * l.force) : l.force;
+    }
+    if (m_assembly == assembly::buffered)
+      assemble_buffered(body, g, after_block);
+    else
+      assemble_scatter(body, g, after_block);
     for_each_store([&](auto& st) {
-      st.template accumulate<Damping::per_spring>(m_particles, 0, st.size());
+      for (const auto& list : st.thread_broken)
+        if (!list.empty()) {
+          st.merge_thread_breaks();
+          break;
+        }
     });
+  }
+
+  /// Particles [b, e) of one block, after their spring forces: body forces, the block's
+  /// nodal loads (in the order they were added), then after_block(b, e).
+  template <class AfterBlock>
+  void finish_block(std::size_t b, std::size_t e, bool body, const vector& g,
+                    AfterBlock& after_block) {
+    S* f = m_particles.f.data();
     if (body)
-      for (std::size_t i = 0; i < m_particles.mass.size(); ++i)
-        Eigen::Map<vector>(m_particles.f.data() + i * D) += m_particles.mass[i] * g;
-    for (const auto& l : m_loads) {
-      const S factor = l.factor ? l.factor(t) : S(1);
-      Eigen::Map<vector>(m_particles.f.data() + m_particles.offset(l.i)) += factor * l.force;
+      for (std::size_t j = b; j < e; ++j)
+        for (int k = 0; k < D; ++k) f[j * D + static_cast<std::size_t>(k)] += m_particles.mass[j] * g[k];
+    // loads of this block: m_load_particle is sorted (stable) by particle
+    const auto first = std::lower_bound(m_load_particle.begin(), m_load_particle.end(), b);
+    for (auto it = first; it != m_load_particle.end() && *it < e; ++it) {
+      const auto n_load = static_cast<std::size_t>(it - m_load_particle.begin());
+      for (int k = 0; k < D; ++k) f[*it * D + static_cast<std::size_t>(k)] += m_load_now[n_load][k];
+    }
+    after_block(b, e);
+  }
+
+  /// Scatter assembly, owner computes (spring_store::prepare_parts): every thread takes
+  /// the parts t, t + T, ... of the particles. Before the barrier it computes the shared
+  /// springs it is the lowest part of; after it, for each of its parts: clear, each store's
+  /// springs touching the part in spring order (exclusive ones computed and added chunk by
+  /// chunk, shared ones added from their slots), then per block finish_block. Exclusive
+  /// springs read only their own part's particles, so a part may integrate while another
+  /// still computes.
+  template <class AfterBlock>
+  void assemble_scatter(bool body, const vector& g, AfterBlock& after_block) {
+    const std::size_t parts = m_part_bounds.size() - 1;
+    in_parallel([&] {
+      const auto tid = static_cast<std::size_t>(detail::thread_id());
+      const auto team = static_cast<std::size_t>(detail::team_size());
+      // staged springs (spanning parts, or in short runs; none on one part)
+      for (std::size_t part = tid; part < parts; part += team)
+        for_each_store([&](auto& st) {
+          auto& breaks = st.thread_broken[part];
+          for (const auto& r : st.part_shared[part])
+            st.template compute_into<Damping::per_spring, std::decay_t<decltype(st)>::full_slot>(
+                m_particles, r.begin, r.end, st.shared_out.data() + r.shared * st.full_slot,
+                breaks);
+        });
+      if (parts > 1) {
+        EDEM_OMP(omp barrier)
+      }
+      for (std::size_t part = tid; part < parts; part += team) {
+        const std::size_t pb = m_part_bounds[part], pe = m_part_bounds[part + 1];
+        std::fill(m_particles.f.data() + pb * D, m_particles.f.data() + pe * D, S(0));
+        const auto mine = [pb, pe](index_t i) {
+          const auto u = static_cast<std::size_t>(i);
+          return u >= pb && u < pe;
+        };
+        const auto all = [](index_t) { return true; };
+        for_each_store([&](auto& st) {
+          auto& breaks = st.thread_broken[part];
+          for (const auto& r : st.part_runs[part]) {
+            if (r.shared == st.exclusive)
+              st.template accumulate<Damping::per_spring>(m_particles, r.begin, r.end, breaks, all);
+            else
+              st.scatter(m_particles, r.begin, r.end,
+                         st.shared_out.data() + r.shared * st.full_slot, mine);
+          }
+        });
+        for (std::size_t b = pb; b < pe; b += block_size)
+          finish_block(b, std::min(b + block_size, pe), body, g, after_block);
+      }
+    });
+  }
+
+  /// Splits the particles into one part per active thread (scatter assembly): contiguous,
+  /// block-aligned, balanced by particles plus spring ends.
+  void partition_particles() {
+    const std::size_t n = m_particles.mass.size();
+    const std::size_t parts =
+        detail::have_openmp ? static_cast<std::size_t>(active_threads()) : std::size_t(1);
+    const std::size_t blocks = (n + block_size - 1) / block_size;
+    std::vector<std::size_t> weight(blocks, 0);
+    for (std::size_t i = 0; i < n; ++i) ++weight[i / block_size];
+    for_each_store([&](const auto& st) {
+      for (const auto& nd : st.nodes)
+        for (const index_t i : nd) ++weight[static_cast<std::size_t>(i) / block_size];
+    });
+    std::vector<std::size_t> cum(blocks + 1, 0);  // weight of blocks [0, b)
+    for (std::size_t blk = 0; blk < blocks; ++blk) cum[blk + 1] = cum[blk] + weight[blk];
+    m_part_bounds.assign(parts + 1, n);
+    m_part_bounds[0] = 0;
+    std::size_t at = 0;  // block boundary of the previous part's end
+    for (std::size_t part = 1; part < parts; ++part) {
+      // the block boundary nearest to part / parts of the weight (times parts: integers)
+      const std::size_t target = part * cum[blocks];
+      std::size_t b = at;
+      while (b < blocks && cum[b + 1] * parts <= target) ++b;
+      if (b < blocks && target - cum[b] * parts > cum[b + 1] * parts - target) ++b;
+      at = b;
+      m_part_bounds[part] = std::min(b * block_size, n);
     }
   }
 
@@ -644,13 +761,7 @@ class model {
   /// after_block(begin, end). Work is split, never the order of a sum, so any thread
   /// count gives the same bits.
   template <class AfterBlock>
-  void assemble_buffered(S t, AfterBlock&& after_block) {
-    const bool body = m_has_gravity || static_cast<bool>(m_ground);
-    const vector g = body ? body_acceleration(t) : vector::Zero();
-    for (std::size_t n = 0; n < m_load_order.size(); ++n) {  // user functions: outside
-      const auto& l = m_loads[m_load_order[n]];
-      m_load_now[n] = l.factor ? vector(l.factor(t) * l.force) : l.force;
-    }
+  void assemble_buffered(bool body, const vector& g, AfterBlock& after_block) {
     const std::size_t n_particles = m_particles.mass.size();
     in_parallel([&] {
       const auto tid = static_cast<std::size_t>(detail::thread_id());
@@ -673,24 +784,8 @@ class model {
         S* f = m_particles.f.data();
         std::fill(f + b * D, f + e * D, S(0));
         for_each_store([&](auto& st) { st.gather_forces(m_particles, b, e); });
-        if (body)
-          for (std::size_t j = b; j < e; ++j)
-            for (int k = 0; k < D; ++k) f[j * D + static_cast<std::size_t>(k)] += m_particles.mass[j] * g[k];
-        // loads of this block: m_load_particle is sorted (stable) by particle
-        const auto first = std::lower_bound(m_load_particle.begin(), m_load_particle.end(), b);
-        for (auto it = first; it != m_load_particle.end() && *it < e; ++it) {
-          const auto n_load = static_cast<std::size_t>(it - m_load_particle.begin());
-          for (int k = 0; k < D; ++k) f[*it * D + static_cast<std::size_t>(k)] += m_load_now[n_load][k];
-        }
-        after_block(b, e);
+        finish_block(b, e, body, g, after_block);
       }
-    });
-    for_each_store([&](auto& st) {
-      for (const auto& list : st.thread_broken)
-        if (!list.empty()) {
-          st.merge_thread_breaks();
-          break;
-        }
     });
   }
 
@@ -715,6 +810,11 @@ class model {
       }
     });
   }
+
+  /// Scatter assembly: more than 1/max_staged_fraction of the springs staged (shared by
+  /// parts or in short runs) and the parts are merged into one (a shuffled spring order;
+  /// BM_lattice_order on 2 threads, bench/README.md).
+  static constexpr std::size_t max_staged_fraction = 4;
 
   /// Springs or particles per scheduled block (a block is the unit of work split).
   static constexpr std::size_t block_size = 256;
@@ -819,9 +919,10 @@ class model {
   bool m_loads_dirty = false;  ///< sort_loads() before the next step
   bool m_allow_unstable_dt = false;
   bool m_has_gravity = false;
-  assembly m_assembly = assembly::buffered;
+  assembly m_assembly = assembly::scatter;
   int m_threads = 1;
   std::size_t m_spring_total = 0;
+  std::vector<std::size_t> m_part_bounds{0, 0};  ///< scatter assembly: the parts' particles
   std::vector<std::uint8_t> m_block_nonfinite;  ///< per particle block: a non-finite position
   std::size_t m_parallel_min_springs = default_parallel_min_springs;
   vector m_gravity = vector::Zero();

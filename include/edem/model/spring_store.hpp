@@ -6,18 +6,22 @@
 /// and last forces live in parallel arrays indexed by the spring's index in its store.
 /// The force kernel is a plain loop over an index range: measure -> law -> scatter -P g.
 ///
-/// Broken springs are tombstoned (flag set, skipped) rather than erased: indices that users
-/// and observers hold stay valid for the whole run, and the loop needs no compaction pass.
-/// The cost is one predictable branch per spring.
+/// Broken springs are tombstoned (flag set) rather than erased: indices that users and
+/// observers hold stay valid for the whole run, and the loop needs no compaction pass. The
+/// kernel evaluates a broken spring like the others and drops its results (selects, no
+/// branch), so that it stays one straight loop.
 ///
 /// Two ways to turn spring forces into nodal forces (model.hpp chooses, see `assembly`):
-/// - `accumulate`: scatter -P g straight into the particles' force array, spring by spring
-///   (serial only: two springs sharing a node would race);
-/// - `compute` + `gather`: each spring writes its nodal forces into its own slots of
-///   `contribution` (no sharing, so any split of the springs over threads is safe), then
-///   each particle sums its slots in a fixed order (the incidence list, built once per
-///   topology). The sums do not depend on the thread count: results are bit-identical on
-///   any number of threads.
+/// - `accumulate` (scatter, the default): the kernel computes a chunk of springs' nodal
+///   forces into a small buffer, which is then added to the particles' forces in spring
+///   order. On several threads each thread owns a part of the particles and adds to
+///   those only (`prepare_parts`: owner computes, springs spanning parts on both sides);
+/// - `compute` + `gather` (buffered): each spring writes its nodal forces into its own
+///   slots of `contribution` (no sharing, so any split of the springs over threads is
+///   safe), then each particle sums its slots in a fixed order (the incidence list, built
+///   once per topology).
+/// Either way the sums do not depend on the thread count: results are bit-identical on
+/// any number of threads.
 
 #include "../concepts.hpp"
 #include "../detail/require.hpp"
@@ -96,45 +100,49 @@ struct spring_store {
     return out;
   }
 
-  /// The per-spring physics shared by both assemblies: measure -> law -> P (with the
-  /// dashpot term c dd/dt when `WithDashpot`). Calls `out(a, F_a)` with the force on each
-  /// node, or records the fracture in `breaks` and returns false.
-  template <bool WithDashpot, class Out>
-  bool evaluate_one(const particle_set<S, D>& p, std::size_t s,
-                    std::vector<break_record>& breaks, Out&& out) {
-    const auto x = gather(p.x, s);
-    const auto m = Kin::template measure<S, D>(reference[s], x);
-    const law_response<S> r = Lw::evaluate(params[s], state[s], m.deformation);
-    if constexpr (Lw::can_break) {
-      if (r.broken) {
-        broken[s] = 1;
-        breaks.push_back({s, m.deformation});  // rare; force[s] keeps the last force
-        return false;
-      }
-    }
-    S P = r.force;
-    if constexpr (WithDashpot) {
-      S rate = S(0);
-      for (std::size_t a = 0; a < n_nodes; ++a)
-        rate += m.gradient[a].dot(
-            Eigen::Map<const vec<S, D>>(p.v.data() + particle_set<S, D>::offset(nodes[s][a])));
-      P += dashpot[s] * rate;
-    }
-    force[s] = P;
-    for (std::size_t a = 0; a < n_nodes; ++a) out(a, vec<S, D>(-P * m.gradient[a]));
-    return true;
-  }
+  /// Springs per chunk of the scatter assembly: each chunk's nodal forces are computed by
+  /// the vectorisable kernel into a small buffer (in L1: 128 x 3 nodes x D values), then
+  /// added to the particles in spring order.
+  static constexpr std::size_t chunk = 128;
+  /// Values per spring in a chunk: every node's force (none derived), so that each nodal
+  /// force is the kernel's own -P dd/dx whichever assembly and thread count runs it.
+  static constexpr std::size_t full_slot = n_nodes * static_cast<std::size_t>(D);
 
-  /// Scatter kernel over springs [begin, end): adds -P dd/dx to the nodes' forces.
+  /// Scatter kernel over springs [begin, end): adds -P dd/dx to the nodes' forces, spring
+  /// by spring in increasing order, where owned(i) for the node's particle i (always true
+  /// when one thread owns every particle). Fractures go to `breaks`, in spring order.
+  template <bool WithDashpot, class Owned>
+  void accumulate(particle_set<S, D>& p, std::size_t begin, std::size_t end,
+                  std::vector<break_record>& breaks, Owned&& owned) {
+    alignas(64) S buf[chunk * full_slot];
+    for (std::size_t c = begin; c < end; c += chunk) {
+      const std::size_t ce = std::min(c + chunk, end);
+      compute_into<WithDashpot, full_slot>(p, c, ce, buf, breaks);
+      scatter(p, c, ce, buf, owned);
+    }
+  }
   template <bool WithDashpot>
   void accumulate(particle_set<S, D>& p, std::size_t begin, std::size_t end) {
+    accumulate<WithDashpot>(p, begin, end, newly_broken, [](index_t) { return true; });
+  }
+
+  /// Adds the nodal forces in `in` (full slots of springs [begin, end)) to the particles
+  /// for which owned(i) holds, in spring order.
+  template <class Owned>
+  void scatter(particle_set<S, D>& p, std::size_t begin, std::size_t end, const S* in,
+               Owned&& owned) const {
+    S* __restrict f = p.f.data();
+    const nodes_type* __restrict node = nodes.data();
     for (std::size_t s = begin; s < end; ++s) {
-      // checked for every law, not only those that can break: a spring can also be removed
-      // from outside (a frame joint whose partner component broke)
-      if (broken[s]) continue;
-      evaluate_one<WithDashpot>(p, s, newly_broken, [&](std::size_t a, const vec<S, D>& F) {
-        Eigen::Map<vec<S, D>>(p.f.data() + particle_set<S, D>::offset(nodes[s][a])) += F;
-      });
+      const S* slot = in + (s - begin) * full_slot;
+      for (std::size_t a = 0; a < n_nodes; ++a) {
+        const index_t i = node[s][a];
+        if (!owned(i)) continue;
+        // one D-vector add (a SIMD load, add and store where D allows): half the
+        // dependent read-modify-writes of a scalar loop when springs share a node
+        Eigen::Map<vec<S, D>>(f + particle_set<S, D>::offset(i)) +=
+            Eigen::Map<const vec<S, D>>(slot + a * static_cast<std::size_t>(D));
+      }
     }
   }
 
@@ -165,7 +173,7 @@ struct spring_store {
   /// breaks now is marked dead[s] = 2, keeps its last force (the force before fracture) and
   /// has its deformation parked in its first slot; the return value says whether any did,
   /// and compute() then turns those marks into fracture records.
-  template <bool WithDashpot>
+  template <bool WithDashpot, std::size_t Stride>
   static bool compute_straight(const S* __restrict xs, const S* __restrict vs,
                                const nodes_type* __restrict node,
                                const reference_type* __restrict ref,
@@ -211,15 +219,39 @@ struct spring_store {
         last[s] = snaps ? last[s] : P;
       else
         last[s] = P;
-      S* slot = out + s * slot_size;
+      S* slot = out + (s - begin) * Stride;
       for (std::size_t a = 0; a < n_nodes; ++a) {
-        if (a == derived) continue;  // compile-time: the loop is unrolled
-        for (int k = 0; k < D; ++k)
-          slot[stored_position(a) * D + static_cast<std::size_t>(k)] = -P * m.gradient[a][k];
+        if constexpr (Stride == full_slot) {
+          for (int k = 0; k < D; ++k)
+            slot[a * D + static_cast<std::size_t>(k)] = -P * m.gradient[a][k];
+        } else {
+          if (a == derived) continue;  // compile-time: the loop is unrolled
+          for (int k = 0; k < D; ++k)
+            slot[stored_position(a) * D + static_cast<std::size_t>(k)] = -P * m.gradient[a][k];
+        }
       }
       if constexpr (Lw::can_break) slot[0] = snaps ? m.deformation : slot[0];
     }
     return any_broke;
+  }
+
+  /// The kernel over springs [begin, end) into out (Stride values per spring, from
+  /// `begin`; zeros for a broken spring), then the fracture records of this call, in
+  /// spring order, into `breaks`.
+  template <bool WithDashpot, std::size_t Stride>
+  void compute_into(const particle_set<S, D>& p, std::size_t begin, std::size_t end, S* out,
+                    std::vector<break_record>& breaks) {
+    const bool any_broke = compute_straight<WithDashpot, Stride>(
+        p.x.data(), p.v.data(), nodes.data(), reference.data(), params.data(), state.data(),
+        dashpot.data(), broken.data(), force.data(), out, begin, end);
+    if (!any_broke) return;  // rare: the scan below runs only in a step with a fracture
+    for (std::size_t s = begin; s < end; ++s) {
+      if (broken[s] != 2) continue;
+      broken[s] = 1;
+      S* slot = out + (s - begin) * Stride;
+      breaks.push_back({s, slot[0]});
+      slot[0] = S(0);
+    }
   }
 
   /// Buffered kernel over springs [begin, end): writes each spring's nodal forces into its
@@ -228,18 +260,8 @@ struct spring_store {
   template <bool WithDashpot>
   void compute(const particle_set<S, D>& p, std::size_t begin, std::size_t end,
                std::vector<break_record>& breaks) {
-    S* out = contribution.data();
-    const bool any_broke = compute_straight<WithDashpot>(
-        p.x.data(), p.v.data(), nodes.data(), reference.data(), params.data(), state.data(),
-        dashpot.data(), broken.data(), force.data(), out, begin, end);
-    if (!any_broke) return;  // rare: the scan below runs only in a step with a fracture
-    for (std::size_t s = begin; s < end; ++s) {
-      if (broken[s] != 2) continue;
-      broken[s] = 1;
-      S* slot = out + s * slot_size;
-      breaks.push_back({s, slot[0]});
-      slot[0] = S(0);
-    }
+    compute_into<WithDashpot, slot_size>(p, begin, end, contribution.data() + begin * slot_size,
+                                         breaks);
   }
 
   /// Buffered assembly, second pass: adds the forces of particles [begin, end) to f, each
@@ -289,6 +311,114 @@ struct spring_store {
         incidence[static_cast<std::size_t>(fill[static_cast<std::size_t>(nodes[s][a])]++)] =
             static_cast<index_t>(s * n_nodes + a);
     thread_broken.resize(threads);
+    release_parts();
+  }
+
+  /// Scatter assembly on several threads ("owner computes"): the particles are split into
+  /// contiguous parts, one per thread, and each part adds to its own particles' forces
+  /// only. A spring whose nodes all lie in one part is exclusive to it. A spring that
+  /// spans parts is shared: the lowest of its parts computes it into `shared_out` before
+  /// the step's barrier, and every part it touches adds those values to its own nodes
+  /// after it. Each particle thus receives its springs' forces in increasing spring order
+  /// on any number of parts, which is the serial order: the same bits on any thread count.
+  /// (LAMMPS' "newton off" treats ghost pairs alike, computing them on both sides.)
+  struct run {
+    std::size_t begin, end;  ///< springs [begin, end)
+    std::size_t shared;      ///< their first slot in shared_out, or `exclusive`
+  };
+  static constexpr std::size_t exclusive = static_cast<std::size_t>(-1);
+  std::vector<std::vector<run>> part_runs;    ///< per part: every spring touching it, in order
+  std::vector<std::vector<run>> part_shared;  ///< per part: the staged springs it computes
+  std::vector<S> shared_out;                  ///< full slots of the staged springs [N]
+
+  /// Exclusive runs shorter than this (where a part's springs alternate with shared ones,
+  /// near a part's boundary) are staged like shared springs: computed before the barrier
+  /// with their neighbours, so that the kernel is not called for a handful of springs.
+  static constexpr std::size_t min_exclusive_run = 16;
+
+  /// Builds the runs for the parts [bounds[t], bounds[t + 1]) of the particles. Returns
+  /// the number of springs staged (shared or in short exclusive runs).
+  std::size_t prepare_parts(const std::vector<std::size_t>& bounds) {
+    release_buffers();
+    const std::size_t parts = bounds.size() - 1;
+    part_runs.assign(parts, {});
+    part_shared.assign(parts, {});
+    thread_broken.resize(std::max<std::size_t>(parts, 1));
+    const auto owner = [&](index_t i) {
+      const auto it = std::upper_bound(bounds.begin() + 1, bounds.end(), static_cast<std::size_t>(i));
+      return static_cast<std::size_t>(it - (bounds.begin() + 1));
+    };
+    std::vector<std::array<std::size_t, n_nodes>> own(size());
+    std::vector<std::uint8_t> staged(size(), 0);
+    for (std::size_t s = 0; s < size(); ++s) {
+      for (std::size_t a = 0; a < n_nodes; ++a) own[s][a] = owner(nodes[s][a]);
+      staged[s] = *std::min_element(own[s].begin(), own[s].end()) !=
+                  *std::max_element(own[s].begin(), own[s].end());
+    }
+    // short exclusive runs: between two springs of the part that are staged (or the ends)
+    std::vector<std::size_t> last(parts, exclusive), length(parts, 0);
+    const auto close = [&](std::size_t t, std::size_t end) {
+      if (length[t] > 0 && length[t] < min_exclusive_run)
+        for (std::size_t s = end - length[t]; s < end; ++s) staged[s] = 1;
+      length[t] = 0;
+    };
+    for (std::size_t s = 0; parts > 1 && s < size(); ++s) {
+      const std::size_t t = own[s][0];
+      if (!staged[s]) {
+        if (length[t] > 0 && last[t] + 1 != s) close(t, last[t] + 1);
+        ++length[t];
+        last[t] = s;
+      } else {
+        for (std::size_t a = 0; a < n_nodes; ++a)
+          if (length[own[s][a]] > 0) close(own[s][a], last[own[s][a]] + 1);
+      }
+    }
+    for (std::size_t t = 0; parts > 1 && t < parts; ++t)
+      if (length[t] > 0) close(t, last[t] + 1);
+
+    const auto append = [](std::vector<run>& list, std::size_t s, std::size_t slot) {
+      if (!list.empty()) {
+        run& r = list.back();
+        const bool same_kind = r.shared == exclusive
+                                   ? slot == exclusive
+                                   : slot != exclusive && r.shared + (r.end - r.begin) == slot;
+        if (r.end == s && same_kind) {
+          ++r.end;
+          return;
+        }
+      }
+      list.push_back({s, s + 1, slot});
+    };
+    std::size_t n_staged = 0;
+    for (std::size_t s = 0; s < size(); ++s) {
+      const auto& o = own[s];
+      if (!staged[s]) {
+        append(part_runs[o[0]], s, exclusive);
+        continue;
+      }
+      const std::size_t slot = n_staged++;
+      append(part_shared[*std::min_element(o.begin(), o.end())], s, slot);
+      for (std::size_t a = 0; a < n_nodes; ++a)  // each part it touches, once
+        if (std::find(o.begin(), o.begin() + static_cast<std::ptrdiff_t>(a), o[a]) ==
+            o.begin() + static_cast<std::ptrdiff_t>(a))
+          append(part_runs[o[a]], s, slot);
+    }
+    for (auto& list : part_runs) list.shrink_to_fit();
+    for (auto& list : part_shared) list.shrink_to_fit();
+    shared_out.assign(n_staged * full_slot, S(0));
+    return n_staged;
+  }
+
+  /// Frees the other assembly's data.
+  void release_buffers() {
+    contribution = {};
+    incidence = {};
+    incidence_start = {};
+  }
+  void release_parts() {
+    part_runs = {};
+    part_shared = {};
+    shared_out = {};
   }
 
   /// Moves the threads' fracture records into newly_broken, in increasing spring order.
