@@ -153,6 +153,99 @@ TEST_CASE("scatter assembly: angle springs spanning three threads' parts") {
   check_same_run(one, three);
 }
 
+TEST_CASE("scatter assembly: breaking joints with dashpots, gravity and loads on 1, 2, 3 threads") {
+  // nail (slip trilinear) and clamp (axial pentalinear) joints on a 40 x 40 lattice of
+  // 10 kg particles, with angle springs, spring dashpots, gravity, a timed load and a fixed
+  // bottom row, kicked by a seeded velocity field hard enough that joints break: the
+  // staged (part-spanning) springs read other parts' velocities, fractures are recorded
+  // per part and merged
+  using nail = edem::spring<edem::slip, edem::trilinear>;
+  using clamp = edem::spring<edem::axial, edem::pentalinear>;
+  using M = edem::model<double, 2, edem::spring_dashpot, edem::central_difference, nail, clamp,
+                        lattice_angular>;
+  const int n = 40;
+  const auto make = [&](int threads) {
+    M m(2e-5, {0.02});
+    const auto id = [n](int i, int j) { return static_cast<edem::index_t>(j * n + i); };
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) m.add_particle({0.1 * i, 0.1 * j}, 10.0);
+    const auto straight = edem::angular::from_angle<double>(edem::pi_v<double>);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        if (i + 1 < n) m.add<nail>({id(i, j), id(i + 1, j)}, edem::paper::cn50<double>());
+        if (j + 1 < n) m.add<clamp>({id(i, j), id(i, j + 1)}, edem::paper::c120<double>());
+        if (i > 0 && i + 1 < n)
+          m.add<lattice_angular>({id(i - 1, j), id(i, j), id(i + 1, j)}, {10.0}, straight);
+      }
+    for (int i = 0; i < n; ++i) m.fix(id(i, 0));
+    m.set_gravity({0.0, -9.81});
+    m.add_load(id(n / 2, n - 1), {2000.0, 0.0}, [](double t) { return std::sin(300.0 * t); });
+    for (std::size_t r = 0; r < m.particles().v.size(); ++r)
+      m.particles().v[r] = 10.0 * std::sin(0.37 * double(r)) * std::cos(0.011 * double(r));
+    m.set_threads(threads, 0);
+    return m;
+  };
+  struct run {
+    M m;
+    edem::fracture_recorder<double> recorder;
+  };
+  std::vector<run> runs;
+  for (const int threads : {1, 2, 3}) runs.push_back({make(threads), {}});
+  for (auto& r : runs) {
+    r.m.prepare();
+    if (edem::detail::have_openmp && &r != &runs.front()) {
+      REQUIRE(r.m.springs<nail>().shared_out.size() > 0);
+      REQUIRE(r.m.springs<clamp>().shared_out.size() > 0);
+    }
+    for (int step = 0; step < 1000; ++step) r.m.step(r.recorder);
+  }
+  const auto& base = runs.front();
+  REQUIRE(base.recorder.events.size() > 20);
+  for (std::size_t k = 1; k < runs.size(); ++k) {
+    CAPTURE(k);
+    const auto& other = runs[k];
+    REQUIRE(other.recorder.events.size() == base.recorder.events.size());
+    for (std::size_t e = 0; e < base.recorder.events.size(); ++e) {
+      const auto& a = base.recorder.events[e];
+      const auto& b = other.recorder.events[e];
+      CHECK(a.store == b.store);
+      CHECK(a.spring == b.spring);
+      CHECK(a.step == b.step);
+      CHECK(std::memcmp(&a.deformation, &b.deformation, sizeof(double)) == 0);
+      CHECK(std::memcmp(&a.force_before, &b.force_before, sizeof(double)) == 0);
+    }
+    CHECK(same_bits(base.m.particles().x, other.m.particles().x));
+    CHECK(same_bits(base.m.particles().v, other.m.particles().v));
+    CHECK(same_bits(base.m.springs<nail>().force, other.m.springs<nail>().force));
+    CHECK(same_bits(base.m.springs<clamp>().force, other.m.springs<clamp>().force));
+  }
+}
+
+TEST_CASE("models stepped on one thread each inside the caller's parallel region") {
+  // below default_parallel_min_springs each model steps serially; inside an outer team it
+  // must still do all of its own work (not share its loops with the caller's threads)
+  for (const auto a : {edem::assembly::scatter, edem::assembly::buffered}) {
+    CAPTURE(static_cast<int>(a));
+    std::vector<lattice<double>> alone, inside;
+    for (int k = 0; k < 2; ++k) {
+      for (auto* list : {&alone, &inside}) {
+        list->emplace_back(0.002, edem::mass_proportional::params<double>{0.001});
+        build(list->back(), 16 + 4 * k);
+        list->back().set_assembly(a);
+        for (std::size_t r = 0; r < list->back().particles().v.size(); ++r)
+          list->back().particles().v[r] = 0.05 * std::sin(0.37 * double(r + 11 * k));
+      }
+    }
+    for (auto& m : alone) m.run(200);
+    EDEM_OMP(omp parallel for num_threads(2) schedule(static))
+    for (int k = 0; k < 2; ++k) inside[static_cast<std::size_t>(k)].run(200);
+    for (std::size_t k = 0; k < 2; ++k) {
+      CHECK(same_bits(alone[k].particles().x, inside[k].particles().x));
+      CHECK(same_bits(alone[k].particles().v, inside[k].particles().v));
+    }
+  }
+}
+
 TEST_CASE("the shear wall gives the same failures and bits on 1 and 2 threads") {
   // the reduced wall of test_shear_wall.cpp (nails, cells and frame particles every
   // 300 mm), driven fast (2 m/s to 200 mm: a dynamic run, not a quasi-static one) so
@@ -163,9 +256,11 @@ TEST_CASE("the shear wall gives the same failures and bits on 1 and 2 threads") 
   p.member_spacing = 0.300;
   p.max_displacement = 0.200;
   p.rate = 2.0;
+  p.cell = 0.100;  // finer sheathing: more than one 256-particle block, so two parts
   for (const auto assembly : {edem::assembly::scatter, edem::assembly::buffered}) {
     CAPTURE(static_cast<int>(assembly));
     edem::specimens::shear_wall a(p), b(p);
+    REQUIRE(a.particle_count() > 256);
     a.model().set_assembly(assembly);
     b.model().set_assembly(assembly);
     b.model().set_threads(2, 0);  // two threads even for this small model

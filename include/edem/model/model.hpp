@@ -59,6 +59,13 @@ enum class assembly {
   /// the particles and computes the springs touching it, those spanning two parts on both
   /// sides (spring_store::prepare_parts). Bit-identical on any number of threads, less
   /// memory and memory traffic than `buffered` (no per-spring slots, no incidence lists).
+  ///
+  /// Both rely on IEEE arithmetic for the thread-count independence. Under -ffast-math
+  /// (-Ofast, -funsafe-math-optimizations) a compiler may compute a spring differently in
+  /// a vector loop's body and in its remainder, and with scatter the kernel's chunks start
+  /// where a part's runs start, which moves with the thread count: results may then differ
+  /// in the last bits between thread counts. `buffered` keeps fixed 256-spring blocks and
+  /// stayed identical under -Ofast in a review's test, but no such flag is supported.
   scatter,
 };
 
@@ -407,6 +414,11 @@ class model {
   /// add_load only the loads are re-sorted. Call it to get the dt error up front, or
   /// before restoring a checkpoint (io/checkpoint.hpp).
   void prepare() {
+    if (!m_dirty) {  // springs added to a store directly (springs<S>().add) count too
+      std::size_t total = 0;
+      for_each_store([&](const auto& st) { total += st.size(); });
+      m_dirty = total != m_spring_total;
+    }
     if (m_dirty) {
       rebuild();
     } else if (m_loads_dirty) {
@@ -669,9 +681,7 @@ class model {
   template <class AfterBlock>
   void assemble_scatter(bool body, const vector& g, AfterBlock& after_block) {
     const std::size_t parts = m_part_bounds.size() - 1;
-    in_parallel([&] {
-      const auto tid = static_cast<std::size_t>(detail::thread_id());
-      const auto team = static_cast<std::size_t>(detail::team_size());
+    in_parallel(static_cast<int>(parts), [&](std::size_t tid, std::size_t team) {
       // staged springs (spanning parts, or in short runs; none on one part)
       for (std::size_t part = tid; part < parts; part += team)
         for_each_store([&](auto& st) {
@@ -731,7 +741,9 @@ class model {
       const std::size_t target = part * cum[blocks];
       std::size_t b = at;
       while (b < blocks && cum[b + 1] * parts <= target) ++b;
-      if (b < blocks && target - cum[b] * parts > cum[b + 1] * parts - target) ++b;
+      if (b < blocks && cum[b] * parts < target &&
+          target - cum[b] * parts > cum[b + 1] * parts - target)
+        ++b;
       at = b;
       m_part_bounds[part] = std::min(b * block_size, n);
     }
@@ -742,17 +754,32 @@ class model {
   [[nodiscard]] int active_threads() const {
     return m_spring_total >= m_parallel_min_springs ? m_threads : 1;
   }
+  /// Threads the step runs on: the scatter assembly's parts (one if they were merged).
+  [[nodiscard]] int step_threads() const {
+    return m_assembly == assembly::scatter ? static_cast<int>(m_part_bounds.size() - 1)
+                                           : active_threads();
+  }
 
-  /// Runs body() on the active threads (a parallel region), or directly on one.
+  /// Runs body(thread, team) on `threads` threads (a parallel region), or body(0, 1)
+  /// directly for one. The body splits its work by its arguments, never by OpenMP's
+  /// work-sharing constructs: a model stepped on one thread inside the caller's own
+  /// parallel region (one model per thread, say) must not share its loops with the
+  /// caller's team.
   template <class Body>
-  void in_parallel(Body&& body) {
-    [[maybe_unused]] const int threads = active_threads();
-    if (threads == 1) {
-      body();
+  void in_parallel(int threads, Body&& body) {
+    if (threads <= 1) {
+      body(std::size_t(0), std::size_t(1));
       return;
     }
     EDEM_OMP(omp parallel num_threads(threads))
-    body();
+    body(static_cast<std::size_t>(detail::thread_id()), static_cast<std::size_t>(detail::team_size()));
+  }
+
+  /// Thread `tid` of `team`'s share of `blocks` blocks: a contiguous range, as OpenMP's
+  /// static schedule would give.
+  static std::pair<std::size_t, std::size_t> share(std::size_t blocks, std::size_t tid,
+                                                   std::size_t team) {
+    return {blocks * tid / team, blocks * (tid + 1) / team};
   }
 
   /// Buffered assembly: every store's springs (blocks split statically over the threads),
@@ -763,23 +790,22 @@ class model {
   template <class AfterBlock>
   void assemble_buffered(bool body, const vector& g, AfterBlock& after_block) {
     const std::size_t n_particles = m_particles.mass.size();
-    in_parallel([&] {
-      const auto tid = static_cast<std::size_t>(detail::thread_id());
+    in_parallel(active_threads(), [&](std::size_t tid, std::size_t team) {
       for_each_store([&](auto& st) {
-        const auto n = static_cast<std::ptrdiff_t>(st.size());
         auto& breaks = st.thread_broken[tid];
-        EDEM_OMP(omp for schedule(static) nowait)
-        for (std::ptrdiff_t s = 0; s < n; s += block) {
-          const auto b = static_cast<std::size_t>(s);
+        const auto [first, last] = share((st.size() + block_size - 1) / block_size, tid, team);
+        for (std::size_t blk = first; blk < last; ++blk) {
+          const std::size_t b = blk * block_size;
           st.template compute<Damping::per_spring>(m_particles, b,
                                                    std::min(b + block_size, st.size()), breaks);
         }
       });
-      EDEM_OMP(omp barrier)
-      const auto n = static_cast<std::ptrdiff_t>(n_particles);
-      EDEM_OMP(omp for schedule(static))
-      for (std::ptrdiff_t i = 0; i < n; i += block) {
-        const auto b = static_cast<std::size_t>(i);
+      if (team > 1) {
+        EDEM_OMP(omp barrier)
+      }
+      const auto [first, last] = share((n_particles + block_size - 1) / block_size, tid, team);
+      for (std::size_t blk = first; blk < last; ++blk) {
+        const std::size_t b = blk * block_size;
         const auto e = std::min(b + block_size, n_particles);
         S* f = m_particles.f.data();
         std::fill(f + b * D, f + e * D, S(0));
@@ -788,6 +814,7 @@ class model {
       }
     });
   }
+
 
   /// False for integrators that declare `has_before_forces = false` (nothing to do there).
   static constexpr bool integrator_moves_before_forces() {
@@ -801,15 +828,15 @@ class model {
   template <class F>
   void for_particle_blocks(F&& f) {
     const std::size_t n_particles = m_particles.mass.size();
-    const auto n = static_cast<std::ptrdiff_t>(n_particles);
-    in_parallel([&] {
-      EDEM_OMP(omp for schedule(static))
-      for (std::ptrdiff_t i = 0; i < n; i += block) {
-        const auto b = static_cast<std::size_t>(i);
+    in_parallel(step_threads(), [&](std::size_t tid, std::size_t team) {
+      const auto [first, last] = share((n_particles + block_size - 1) / block_size, tid, team);
+      for (std::size_t blk = first; blk < last; ++blk) {
+        const std::size_t b = blk * block_size;
         f(b, std::min(b + block_size, n_particles));
       }
     });
   }
+
 
   /// Scatter assembly: more than 1/max_staged_fraction of the springs staged (shared by
   /// parts or in short runs) and the parts are merged into one (a shuffled spring order;
@@ -818,7 +845,6 @@ class model {
 
   /// Springs or particles per scheduled block (a block is the unit of work split).
   static constexpr std::size_t block_size = 256;
-  static constexpr std::ptrdiff_t block = static_cast<std::ptrdiff_t>(block_size);
 
  public:
   /// Default of set_threads' min_springs: below it a fork and two barriers per step cost
