@@ -163,10 +163,10 @@ TEST_CASE("scatter assembly: breaking joints with dashpots, gravity and loads on
   using clamp = edem::spring<edem::axial, edem::pentalinear>;
   using M = edem::model<double, 2, edem::spring_dashpot, edem::central_difference, nail, clamp,
                         lattice_angular>;
-  const int n = 40;
+  constexpr int n = 40;
   const auto make = [&](int threads) {
     M m(2e-5, {0.02});
-    const auto id = [n](int i, int j) { return static_cast<edem::index_t>(j * n + i); };
+    const auto id = [](int i, int j) { return static_cast<edem::index_t>(j * n + i); };
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) m.add_particle({0.1 * i, 0.1 * j}, 10.0);
     const auto straight = edem::angular::from_angle<double>(edem::pi_v<double>);
@@ -233,7 +233,7 @@ TEST_CASE("models stepped on one thread each inside the caller's parallel region
         build(list->back(), 16 + 4 * k);
         list->back().set_assembly(a);
         for (std::size_t r = 0; r < list->back().particles().v.size(); ++r)
-          list->back().particles().v[r] = 0.05 * std::sin(0.37 * double(r + 11 * k));
+          list->back().particles().v[r] = 0.05 * std::sin(0.37 * (double(r) + 11.0 * k));
       }
     }
     for (auto& m : alone) m.run(200);
