@@ -127,8 +127,9 @@ void BM_fracture_observer(benchmark::State& state) {
 }
 
 /// The lattice with every spring declared breakable (breakable<linear>: the same forces,
-/// nothing breaks): what a law that can break costs in the kernel (it takes the general,
-/// branching loop instead of the straight-line one).
+/// nothing breaks): what a law that can break costs in the kernel. The kernel is the same
+/// straight-line loop, but GCC 12 does not vectorise it for a law that can break (its
+/// -fopt-info-vec report names no clear reason), so this runs scalar.
 void BM_lattice_step_breakable(benchmark::State& state) {
   lattice_options o;
   o.n = static_cast<int>(state.range(0));

@@ -219,16 +219,15 @@ struct spring_store {
         last[s] = snaps ? last[s] : P;
       else
         last[s] = P;
+      // full slots hold every node; the buffered ones skip the derived node (the loop is
+      // unrolled, so the test and the position are compile-time)
+      constexpr bool every_node = Stride == full_slot;
       S* slot = out + (s - begin) * Stride;
       for (std::size_t a = 0; a < n_nodes; ++a) {
-        if constexpr (Stride == full_slot) {
-          for (int k = 0; k < D; ++k)
-            slot[a * D + static_cast<std::size_t>(k)] = -P * m.gradient[a][k];
-        } else {
-          if (a == derived) continue;  // compile-time: the loop is unrolled
-          for (int k = 0; k < D; ++k)
-            slot[stored_position(a) * D + static_cast<std::size_t>(k)] = -P * m.gradient[a][k];
-        }
+        if (!every_node && a == derived) continue;
+        const std::size_t at = every_node ? a : stored_position(a);
+        for (int k = 0; k < D; ++k)
+          slot[at * D + static_cast<std::size_t>(k)] = -P * m.gradient[a][k];
       }
       if constexpr (Lw::can_break) slot[0] = snaps ? m.deformation : slot[0];
     }
@@ -344,6 +343,11 @@ struct spring_store {
     part_runs.assign(parts, {});
     part_shared.assign(parts, {});
     thread_broken.resize(std::max<std::size_t>(parts, 1));
+    if (parts == 1) {  // one part owns every particle: one exclusive run, nothing staged
+      if (size() > 0) part_runs[0].push_back({0, size(), exclusive});
+      shared_out = {};
+      return 0;
+    }
     const auto owner = [&](index_t i) {
       const auto it = std::upper_bound(bounds.begin() + 1, bounds.end(), static_cast<std::size_t>(i));
       return static_cast<std::size_t>(it - (bounds.begin() + 1));
@@ -362,7 +366,7 @@ struct spring_store {
         for (std::size_t s = end - length[t]; s < end; ++s) staged[s] = 1;
       length[t] = 0;
     };
-    for (std::size_t s = 0; parts > 1 && s < size(); ++s) {
+    for (std::size_t s = 0; s < size(); ++s) {
       const std::size_t t = own[s][0];
       if (!staged[s]) {
         if (length[t] > 0 && last[t] + 1 != s) close(t, last[t] + 1);
@@ -373,7 +377,7 @@ struct spring_store {
           if (length[own[s][a]] > 0) close(own[s][a], last[own[s][a]] + 1);
       }
     }
-    for (std::size_t t = 0; parts > 1 && t < parts; ++t)
+    for (std::size_t t = 0; t < parts; ++t)
       if (length[t] > 0) close(t, last[t] + 1);
 
     const auto append = [](std::vector<run>& list, std::size_t s, std::size_t slot) {
