@@ -11,6 +11,8 @@
 //   BM_lattice_step_buffered/<n>           buffered assembly (per-spring slots + gather)
 //   BM_lattice_step_threads/<n>/<t>/<a>    t OpenMP threads, assembly a: 0 scatter, 1 buffered
 //   BM_lattice_order/<n>/<order>/<t>       spring order 0 as built, 1 sorted, 2 shuffled; t threads
+//   BM_thread_speedup/<n>                  1 thread against 2, stepped in alternating bursts:
+//                                          counter speedup = time on 1 / time on 2
 //   BM_kernel_<spring>/158                 one spring store alone: kernel + adding to the
 //                                          particles (the scatter assembly's pass)
 //   BM_damping_integration/158             damping + integration alone (per particle)
@@ -24,6 +26,7 @@
 #include <edem/specimens/benchmark_lattice.hpp>
 #include <edem/specimens/shear_wall.hpp>
 
+#include <chrono>
 #include <random>
 
 namespace {
@@ -102,6 +105,44 @@ void BM_lattice_step_threads(benchmark::State& state) {
   BM_lattice<double>(state, o);
   state.counters["threads"] = static_cast<double>(o.threads);
 }
+/// Two threads against one within each iteration: the lattice built twice, one model
+/// stepped on 1 thread and the other on 2, in alternating bursts of about 30 ms each. A
+/// slow phase of the shared machine then falls on both alike, so the ratio `speedup`
+/// (time on 1 thread / time on 2) is steadier than the ratio of two benchmarks timed
+/// minutes apart. Iteration time: both bursts.
+void BM_thread_speedup(benchmark::State& state) {
+  lattice_options o;
+  o.n = static_cast<int>(state.range(0));
+  std::size_t springs = 0;
+  auto serial = make_lattice<double>(o, springs);
+  o.threads = 2;
+  auto parallel = make_lattice<double>(o, springs);
+  edem::null_observer none;
+  serial.step(none);  // prepare both outside the timed bursts
+  parallel.step(none);
+  const std::size_t burst = std::max<std::size_t>(1, 5'000'000 / springs);
+  using clock = std::chrono::steady_clock;
+  const auto run = [&](auto& m) {
+    const auto t0 = clock::now();
+    for (std::size_t k = 0; k < burst; ++k) m.step(none);
+    benchmark::DoNotOptimize(m.particles().x.data());
+    return std::chrono::duration<double>(clock::now() - t0).count();
+  };
+  double one = 0, two = 0;
+  for (auto _ : state) {
+    const double a = run(serial);
+    const double b = run(parallel);
+    one += a;
+    two += b;
+    state.SetIterationTime(a + b);
+  }
+  const double steps = static_cast<double>(state.iterations()) * static_cast<double>(burst);
+  const double per_spring = 1e9 / (steps * static_cast<double>(springs));
+  state.counters["speedup"] = one / two;
+  state.counters["ns_per_spring_1_thread"] = one * per_spring;
+  state.counters["ns_per_spring_2_threads"] = two * per_spring;
+}
+
 void BM_lattice_order(benchmark::State& state) {
   lattice_options o;
   o.order = static_cast<edem::specimens::spring_order>(state.range(1));
@@ -287,6 +328,7 @@ BENCHMARK(BM_lattice_step_buffered)->Arg(16)->Arg(50)->Arg(158)->Arg(500);
 BENCHMARK(BM_lattice_step_threads)
     ->Args({16, 2, 0})->Args({50, 2, 0})->Args({158, 2, 0})->Args({500, 2, 0})
     ->Args({16, 2, 1})->Args({50, 2, 1})->Args({158, 2, 1})->Args({500, 2, 1})->UseRealTime();
+BENCHMARK(BM_thread_speedup)->Arg(50)->Arg(158)->Arg(500)->UseManualTime();
 BENCHMARK(BM_lattice_order)->Args({158, 0, 1})->Args({158, 1, 1})->Args({158, 2, 1})
     ->Args({500, 0, 1})->Args({500, 1, 1})->Args({500, 2, 1})
     ->Args({158, 0, 2})->Args({158, 1, 2})->Args({158, 2, 2})->UseRealTime();

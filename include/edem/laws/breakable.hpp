@@ -13,6 +13,8 @@
 
 #include "../concepts.hpp"
 
+#include <bit>
+
 namespace edem {
 
 template <class Law>
@@ -44,12 +46,17 @@ struct breakable {
   }
   template <class S>
   static law_response<S> evaluate(const params<S>& p, state<S>& st, S d) {
-    // selects, not an early return, so that a kernel over many springs can vectorise
-    const bool was_broken = st.broken;
+    // selects, not an early return, so that a kernel over many springs can vectorise.
+    // For GCC 12's vectoriser: the flag is read as its byte (a bool read from the kernel's
+    // copy of the history becomes VIEW_CONVERT<bool>(unsigned char), which it rejects), and
+    // stored only when the wrapped law reports fracture (= was_broken || r.broken), so that
+    // for a law that never breaks the history is left untouched and the kernel has no
+    // masked, strided byte store.
+    const bool was_broken = std::bit_cast<unsigned char>(st.broken) != 0;
     auto inner = st.inner;
     const law_response<S> r = Law::evaluate(p, inner, d);
     st.inner = was_broken ? st.inner : inner;
-    st.broken = was_broken || r.broken;
+    if (r.broken) st.broken = true;
     return {was_broken ? S(0) : r.force, !was_broken && r.broken};
   }
   template <class S>
