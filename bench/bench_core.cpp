@@ -106,7 +106,8 @@ void BM_lattice_step_threads(benchmark::State& state) {
   state.counters["threads"] = static_cast<double>(o.threads);
 }
 /// Two threads against one within each iteration: the lattice built twice, one model
-/// stepped on 1 thread and the other on 2, in alternating bursts of about 30 ms each. A
+/// stepped on 1 thread and the other on 2, in alternating bursts of 5e6 spring-steps each
+/// (3 steps at n = 500, 33 at n = 158: some 20-60 ms on this project's machine). A
 /// slow phase of the shared machine then falls on both alike, so the ratio `speedup`
 /// (time on 1 thread / time on 2) is steadier than the ratio of two benchmarks timed
 /// minutes apart. Iteration time: both bursts.
@@ -168,9 +169,8 @@ void BM_fracture_observer(benchmark::State& state) {
 }
 
 /// The lattice with every spring declared breakable (breakable<linear>: the same forces,
-/// nothing breaks): what a law that can break costs in the kernel. The kernel is the same
-/// straight-line loop, but GCC 12 does not vectorise it for a law that can break (its
-/// -fopt-info-vec report names no clear reason), so this runs scalar.
+/// nothing breaks): what a law that can break costs in the kernel (the same vectorised
+/// loop, with a larger history and the fracture marks).
 void BM_lattice_step_breakable(benchmark::State& state) {
   lattice_options o;
   o.n = static_cast<int>(state.range(0));
