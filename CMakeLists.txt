@@ -49,6 +49,8 @@ include(CMakePackageConfigHelpers)
 set(EDEM_INSTALL_CMAKEDIR "${CMAKE_INSTALL_DATADIR}/cmake/edem")
 
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The documentation the headers' comments cite (docs/method.md, docs/architecture.md, ...).
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(TARGETS edem EXPORT edemTargets)
 install(EXPORT edemTargets NAMESPACE edem:: DESTINATION ${EDEM_INSTALL_CMAKEDIR})
 

@@ -29,6 +29,20 @@ set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # OpenMP thread would then take the core its partner needs to reach the next barrier.
 doctest_discover_tests(edem_tests PROPERTIES LABELS unit ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 
+# ---------------------------------------------------------------- the documents' code
+# docs/snippets/: the extensions shown in docs/extending.md (a law, a kinematics, a damping
+# policy, an integrator, an observer) with their tests, built with our warnings and run; the
+# same program checks that every code block the documents take from a snippet file is that
+# file's text, so the documents cannot drift from code that compiles.
+add_executable(docs_snippets "${PROJECT_SOURCE_DIR}/docs/snippets/snippets_test.cpp")
+target_include_directories(docs_snippets PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/laws")
+target_link_libraries(docs_snippets PRIVATE edem::edem doctest::doctest)
+target_compile_definitions(docs_snippets PRIVATE "EDEM_DOCS_DIR=\"${PROJECT_SOURCE_DIR}/docs\"")
+edem_target_warnings(docs_snippets)
+edem_target_speed(docs_snippets)
+add_test(NAME docs.snippets COMMAND docs_snippets)
+set_tests_properties(docs.snippets PROPERTIES LABELS docs)
+
 # ---------------------------------------------------------------- compile-time checks
 add_subdirectory(static)
 
