@@ -28,6 +28,7 @@
 /// paper does not say: `continuation::hold` by default, `continuation::extend` on request.
 
 #include "../laws/backbone.hpp"
+#include "../laws/bearing.hpp"
 #include "../laws/pentalinear.hpp"
 #include "../laws/trilinear.hpp"
 
@@ -98,6 +99,26 @@ template <class S = double>
 pentalinear::params<S> c120(continuation beyond_d5 = continuation::hold) {
   return edem::detail::paper_table2_row<S>(3.20, 8.50, 6.00, 12.0, 25.0, 0.500, 13.0, 18.0, 2.00, 16.0,
                                beyond_d5);
+}
+
+/// The tension side of a Table 2 row alone (P1..P3, D1..D3) as trilinear params: for a
+/// fastener whose compression goes through a separate bearing (tension_only<trilinear>).
+template <class S = double>
+trilinear::params<S> tension_side(const pentalinear::params<S>& row) {
+  const trilinear::params<S> p{row.d1, row.p1, row.d2, row.p2, row.d3, row.p3};
+  trilinear::validate(p);
+  return p;
+}
+
+/// The compression side of a Table 2 row (P4, P5, D4, D5) as bearing params. The three
+/// fasteners of Table 2 share it (12 kN at 2 mm, 25 kN at 16 mm): it is the embedment of the
+/// column end into the sill that the paper took from the literature (its ref. 4), not a
+/// property of the fastener. Past D5 `hold` (the paper is silent) or `extend`.
+template <class S = double>
+bearing::params<S> compression_side(const pentalinear::params<S>& row) {
+  const bearing::params<S> p{row.d4, row.p4, row.d5, row.p5, row.beyond_d5};
+  bearing::validate(p);
+  return p;
 }
 
 }  // namespace edem::paper
