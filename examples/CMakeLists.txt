@@ -20,6 +20,14 @@ endif()
 if(TEST demo)
   set_tests_properties(demo PROPERTIES LABELS demo)
 endif()
+# The paper's failure sequence on the default wall, read from the demo's failures.csv.
+if(TARGET shear_wall)
+  set_tests_properties(demo PROPERTIES FIXTURES_SETUP demo_wall)
+  add_test(NAME demo.failure_order
+    COMMAND ${CMAKE_COMMAND} -DFAILURES=${PROJECT_BINARY_DIR}/results/shear_wall/failures.csv
+            -P ${PROJECT_SOURCE_DIR}/tests/specimens/check_failure_order.cmake)
+  set_tests_properties(demo.failure_order PROPERTIES LABELS demo FIXTURES_REQUIRED demo_wall)
+endif()
 
 # demo.resume.<example>: a killed and resumed run of a reduced case gives the same files as an
 # unbroken one (tests/robustness/example_resume.cmake). Labelled demo: each runs its example

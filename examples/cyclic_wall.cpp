@@ -4,12 +4,12 @@
 // 1/75, 1/50 rad, then a push to 1/15 rad, the loading point driven at a constant speed.
 //
 // Set-up changes against the monotonic test (specimens/shear_wall.hpp): a tie-rod on both
-// columns (pushing to the left lifts the right column), and by default the CN50 nails with
+// top corners (pushing to the left lifts the right column), and by default the CN50 nails with
 // the pinched slip hysteresis (trilinear_with<slip_pinching>, laws/hysteresis.hpp) on the
 // paper's trilinear envelope, so each loop dissipates energy (`--hysteresis 0`: the paper's
 // nonlinear elastic trilinear, which dissipates only by damping and fracture).
 //
-// Rate: 10 mm/s by default, the monotonic test's (METHOD.md); the whole protocol is ~2.0 m of
+// Rate: 10 mm/s by default, the monotonic test's (docs/method.md); the whole protocol is ~2.0 m of
 // drive, ~198 s simulated, ~2e7 steps: a few minutes. `--rate-mm-per-s 50` is 5 times
 // faster; the dynamics stay quasi-static (the wall's sway period is ~0.03 s against a
 // 0.5 s quarter cycle at the smallest amplitude), but the particle-damping drag (absolute
@@ -24,16 +24,20 @@
 // samples); --checkpoint-every N and --resume (below); --out DIR.
 //
 // Writes to --out DIR (default results/cyclic_wall/):
-//   curve.csv      time_s, drive_mm, displacement_mm, angle_rad, load_kN, drag_kN
+//   curve.csv      time_s, drive_mm, displacement_mm, angle_rad, load_kN, drag_kN,
+//                  rocking_rad, actual_angle_rad
 //   cycles.csv     cycle, step, repetition, amplitude_mm, angle_rad, t_begin_s, t_end_s,
 //                  energy_J (loop area: integral of load dA over the cycle, the energy the
 //                  loading rod put in), energy_damping_J (integral of sum C_i |v_i|^2 dt,
 //                  what the particle dashpots took, trapezoidal over the samples),
 //                  energy_hysteretic_J (the difference: nails, joints, fracture),
 //                  peak_load_pos_kN, peak_load_neg_kN  (the push is the last row)
-//   failures.csv   order, time_s, displacement_mm, load_kN, kind, id, x_m, y_m
-//   envelope.csv   side (+1/-1), displacement_mm, load_kN: the first-cycle envelopes, signed
-//   summary.json   characteristic values of each side (negative side as positive numbers),
+//   failures.csv   order, time_s, displacement_mm, load_kN, kind, id, member, x_m, y_m
+//   envelope.csv   side (+1/-1), displacement_mm, load_kN: the first-cycle envelopes of the
+//                  top displacement, signed
+//   summary.json   characteristic values of each side (negative side as positive numbers) on
+//                  the actual shear deformation angle, and under "apparent_angle" on the
+//                  apparent one,
 //                  failure sequence, energies, run data and parameters
 //   hysteresis.svg load vs shear angle with both envelopes
 //   checkpoint.edem  with --checkpoint-every N: the run's state every N steps (atomic)
@@ -116,7 +120,7 @@ int run_wall(const options& o, const std::filesystem::path& out) {
   const edem::loading::cyclic_history history(o.protocol);
   const auto clock0 = std::chrono::steady_clock::now();
   const edem_examples::checkpointing ckpt(out, o.checkpoint_every, o.resume,
-                                          "edem examples/cyclic_wall run record v1", o.settings);
+                                          "edem examples/cyclic_wall run record v2", o.settings);
   Wall wall(p);
   const std::uint64_t total = wall.total_steps();
   run_record rec;
@@ -135,14 +139,16 @@ int run_wall(const options& o, const std::filesystem::path& out) {
 
   // the files; a resumed run first writes them again up to the checkpoint
   edem::io::csv_writer curve(out / "curve.csv", {"time_s", "drive_mm", "displacement_mm",
-                                                 "angle_rad", "load_kN", "drag_kN"});
+                                                 "angle_rad", "load_kN", "drag_kN", "rocking_rad",
+                                                 "actual_angle_rad"});
   const auto curve_row = [&](const shear_wall_sample& s) {
-    curve.row(s.time, s.drive * 1e3, s.displacement * 1e3, s.angle, s.load * 1e-3, s.drag * 1e-3);
+    curve.row(s.time, s.drive * 1e3, s.displacement * 1e3, s.angle, s.load * 1e-3, s.drag * 1e-3,
+              s.rocking, s.actual_angle);
   };
   for (const auto& s : rec.samples) curve_row(s);
   curve.flush();
   edem_examples::failure_log fail_csv(out / "failures.csv",
-                                      "order,time_s,displacement_mm,load_kN,kind,id,x_m,y_m", true,
+                                      "order,time_s,displacement_mm,load_kN,kind,id,member,x_m,y_m", true,
                                       rec.failures);
   edem_examples::progress progress(total, 20, wall.model().step_count(), clock0);
   auto on_sample = [&](const Wall& w, const shear_wall_sample& s) {
@@ -210,7 +216,12 @@ int run_wall(const options& o, const std::filesystem::path& out) {
   edem::wall_evaluation_options eo;
   eo.height = p.height;
   eo.length = p.width;
-  const auto cv = edem::evaluate_cyclic_wall(d, P, eo);
+  // on the actual shear deformation angle (rocking removed, the paper's evaluation) and, for
+  // comparison, on the apparent one; the displacement-type values are angle x height
+  std::vector<double> d_actual(recorded.actual_angle.size());
+  for (std::size_t k = 0; k < d_actual.size(); ++k) d_actual[k] = recorded.actual_angle[k] * p.height;
+  const auto cv = edem::evaluate_cyclic_wall(d_actual, P, eo);
+  const auto cv_apparent = edem::evaluate_cyclic_wall(d, P, eo);
   {
     std::vector<std::vector<double>> cols(3);  // column-major, as write_csv_atomic wants
     const auto add = [&](const edem::curve& c, double sign) {
@@ -230,10 +241,20 @@ int run_wall(const options& o, const std::filesystem::path& out) {
                 "tie-rods on both columns");
   s.set("nail_law", o.hysteresis ? "trilinear envelope + slip_pinching hysteresis (CN50)"
                                  : "trilinear (nonlinear elastic envelope, CN50)");
-  if (cv.positive) s.set("positive", cv_json(*cv.positive));
-  else s.set("positive_error", cv.positive_error);
-  if (cv.negative) s.set("negative", cv_json(*cv.negative));
-  else s.set("negative_error", cv.negative_error);
+  const auto sides = [&](edem::io::json_object& o, const edem::cyclic_characteristic_values& c) {
+    if (c.positive) o.set("positive", cv_json(*c.positive));
+    else o.set("positive_error", c.positive_error);
+    if (c.negative) o.set("negative", cv_json(*c.negative));
+    else o.set("negative_error", c.negative_error);
+  };
+  s.set("evaluated_on", edem::specimens::to_string(edem::specimens::shear_angle::actual));
+  sides(s, cv);
+  {
+    edem::io::json_object a;
+    a.set("evaluated_on", edem::specimens::to_string(edem::specimens::shear_angle::apparent));
+    sides(a, cv_apparent);
+    s.set("apparent_angle", a);
+  }
   s.set("negative_note", "negative side evaluated mirrored: values are magnitudes");
   s.set("first_cycles_positive", cv.envelope.first_cycles_positive)
       .set("first_cycles_negative", cv.envelope.first_cycles_negative);
@@ -313,8 +334,12 @@ int run_wall(const options& o, const std::filesystem::path& out) {
     else
       std::printf("  %s side: not evaluated: %s\n", side, err.c_str());
   };
+  std::printf("  on the actual shear deformation angle:\n");
   show("positive", cv.positive, cv.positive_error);
   show("negative", cv.negative, cv.negative_error);
+  std::printf("  on the apparent angle:\n");
+  show("positive", cv_apparent.positive, cv_apparent.positive_error);
+  show("negative", cv_apparent.negative, cv_apparent.negative_error);
   std::printf("  wrote %s/{curve.csv, cycles.csv, failures.csv, envelope.csv, summary.json, hysteresis.svg}\n",
               out.string().c_str());
   return 0;

@@ -1,21 +1,29 @@
 // SPDX-License-Identifier: MIT
-// Plywood-sheathed shear wall, tie-rod set-up (METHOD.md sections 6.3 and 7).
+// Plywood-sheathed shear wall, tie-rod set-up (docs/method.md sections 6 and 7,
+// docs/shear_wall.md).
 //
 // A 900 x 2500 mm (centre-line) timber frame, one 8.9 mm plywood panel nailed with CN50
-// every 150 mm along its edges, C120 clamps at the four column ends, sill fixed, the upward
-// movement of the top-left particle A blocked (tie-rod), A pulled to the right through a
-// loading rod whose far end is driven at 10 mm/s to 200 mm (specimens/shear_wall.hpp).
+// every 150 mm along its edges, C120 clamps (tension) and wood bearings (compression) at the
+// four column ends, sill fixed, the top-left corner A held down by a tie-rod pinned to an
+// anchor below it and pulled to the right through a loading rod whose far end is driven at
+// 10 mm/s to 200 mm (specimens/shear_wall.hpp).
 //
-// Options (--help shows the defaults): --d3-mm, --h (particle damping), --cell-mm,
-// --spacing-mm, --nail-spacing-mm (the wall's discretisation: larger values give a quick,
-// coarse wall), --max-disp-mm, --rate-mm-per-s (the drive), --vtk-every N (0: no snapshots),
-// --checkpoint-every N and --resume (below), --out DIR.
+// Options (--help shows the defaults): --d3-mm, --h (particle damping), --bearing
+// (embedment | table2), --bearing-e90-mpa, --tie-rod (rod | roller), --tie-rod-diameter-mm,
+// --load-at (beam | column-top), --cell-mm, --spacing-mm, --nail-spacing-mm (the wall's
+// discretisation: larger values give a quick, coarse wall), --max-disp-mm, --rate-mm-per-s
+// (the drive), --vtk-every N (0: no snapshots), --checkpoint-every N and --resume (below),
+// --out DIR.
 //
 // Writes to --out DIR (default results/shear_wall/):
-//   curve.csv     time_s, displacement_mm, angle_rad, load_kN, drag_kN  (incremental, flushed)
-//   failures.csv  order, time_s, displacement_mm, kind (nail/joint), id, x_m, y_m (flushed)
-//   summary.json  characteristic values (METHOD.md 7), failures, run data, every parameter
-//   curve.svg     load vs shear angle with Pmax, Py, Pu and du marked
+//   curve.csv     time_s, displacement_mm, angle_rad, load_kN, drag_kN, left_foot_v_mm,
+//                 right_foot_v_mm, rocking_rad, actual_angle_rad, tie_rod_kN
+//                 (incremental, flushed; angle_rad is the apparent angle)
+//   failures.csv  order, time_s, displacement_mm, kind (nail/joint), id, member, x_m, y_m
+//   summary.json  characteristic values (docs/method.md 7) on the actual shear deformation
+//                 angle (top level) and on the apparent one ("apparent_angle"), failures, run
+//                 data, every parameter
+//   curve.svg     load vs both shear angles, Pmax, Py, Pu and du marked on the actual one
 //   failures.svg  wall outline, nails coloured and numbered by failure order
 //   vtk/wall_*.vtp + wall.pvd  snapshots (particles, springs, broken flags)
 //   checkpoint.edem  with --checkpoint-every N: the run's state every N steps (atomic)
@@ -125,6 +133,8 @@ int run(int argc, char** argv) {
   double rate_mm = p.rate * 1e3;
   int vtk_every = 100000;
   int checkpoint_every = 0;
+  std::string bearing = "embedment", tie_rod = "rod", load_at = "beam";
+  double e90_mpa = p.bearing_e90 * 1e-6, rod_d_mm = p.tie_rod_diameter * 1e3;
   edem::detail::cli cli("shear_wall",
                         "Plywood-sheathed shear wall (tie-rod set-up), monotonic loading:\n"
                         "load vs displacement, failure sequence, characteristic values.\n"
@@ -132,6 +142,14 @@ int run(int argc, char** argv) {
                         "results/shear_wall");
   cli.option("d3-mm", d3_mm, "CN50 nail fracture slip D3 [mm] (assumption, see params/paper.hpp)")
       .option("h", p.damping_h, "particle viscous damping factor h [-]")
+      .option("bearing", bearing, "column-end bearing: from the timber, or Table 2's compression side",
+              {"embedment", "table2"})
+      .option("bearing-e90-mpa", e90_mpa, "E90 of sill and beam for the embedment bearing [MPa]")
+      .option("tie-rod", tie_rod, "uplift restraint of A: pinned rod, or roller at fixed height",
+              {"rod", "roller"})
+      .option("tie-rod-diameter-mm", rod_d_mm, "steel tie-rod diameter [mm]")
+      .option("load-at", load_at, "particle of the top-left corner that is loaded and held",
+              {"beam", "column-top"})
       .option("cell-mm", cell_mm, "panel lattice cell size (largest side) [mm]")
       .option("spacing-mm", spacing_mm, "frame particle spacing (largest) [mm]")
       .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]")
@@ -147,15 +165,24 @@ int run(int argc, char** argv) {
   p.nail_spacing = nail_mm * 1e-3;
   p.max_displacement = max_disp_mm * 1e-3;
   p.rate = rate_mm * 1e-3;
+  p.bearing = bearing == "table2" ? edem::specimens::wall_bearing::table2
+                                  : edem::specimens::wall_bearing::embedment;
+  p.bearing_e90 = e90_mpa * 1e6;
+  p.tie_rod = tie_rod == "roller" ? edem::specimens::wall_tie_rod::roller
+                                  : edem::specimens::wall_tie_rod::rod;
+  p.tie_rod_diameter = rod_d_mm * 1e-3;
+  p.load_at_column_top = load_at == "column-top";
   if (vtk_every < 0) throw std::invalid_argument("option '--vtk-every': expected >= 0");
 
   const auto out = cli.out();
   edem_examples::run_settings settings;  // every option but --checkpoint-every
   settings.add("--d3-mm", d3_mm).add("--h", p.damping_h).add("--cell-mm", cell_mm)
       .add("--spacing-mm", spacing_mm).add("--nail-spacing-mm", nail_mm)
-      .add("--max-disp-mm", max_disp_mm).add("--rate-mm-per-s", rate_mm).add("--vtk-every", vtk_every);
+      .add("--max-disp-mm", max_disp_mm).add("--rate-mm-per-s", rate_mm).add("--vtk-every", vtk_every)
+      .add("--bearing", bearing).add("--bearing-e90-mpa", e90_mpa).add("--tie-rod", tie_rod)
+      .add("--tie-rod-diameter-mm", rod_d_mm).add("--load-at", load_at);
   const edem_examples::checkpointing ckpt(out, checkpoint_every, resume,
-                                          "edem examples/shear_wall run record v2", settings);
+                                          "edem examples/shear_wall run record v3", settings);
   edem::io::ensure_directory(out);
   const auto clock0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
@@ -178,13 +205,17 @@ int run(int argc, char** argv) {
 
   // the files; a resumed run first writes them again up to the checkpoint
   edem::io::csv_writer curve_csv(out / "curve.csv",
-                                 {"time_s", "displacement_mm", "angle_rad", "load_kN", "drag_kN"});
+                                 {"time_s", "displacement_mm", "angle_rad", "load_kN", "drag_kN",
+                                  "left_foot_v_mm", "right_foot_v_mm", "rocking_rad",
+                                  "actual_angle_rad", "tie_rod_kN"});
   const auto curve_row = [&](const shear_wall_sample& s) {
-    curve_csv.row(s.time, s.displacement * 1e3, s.angle, s.load * 1e-3, s.drag * 1e-3);
+    curve_csv.row(s.time, s.displacement * 1e3, s.angle, s.load * 1e-3, s.drag * 1e-3,
+                  s.left_foot_v * 1e3, s.right_foot_v * 1e3, s.rocking, s.actual_angle,
+                  s.tie_rod_left * 1e-3);
   };
   for (const auto& s : rec.samples) curve_row(s);
   curve_csv.flush();
-  edem_examples::failure_log fail_csv(out / "failures.csv", "order,time_s,displacement_mm,kind,id,x_m,y_m",
+  edem_examples::failure_log fail_csv(out / "failures.csv", "order,time_s,displacement_mm,kind,id,member,x_m,y_m",
                                       false, rec.failures);
   edem_examples::vtk_series<shear_wall> vtk(out, vtk_every, rec.snapshots);
 
@@ -215,56 +246,89 @@ int run(int argc, char** argv) {
   double max_drag = 0;
   for (const double v : drag) max_drag = std::max(max_drag, std::abs(v));
 
-  // ----- summary
+  // ----- summary: the characteristic values on the actual shear deformation angle (the
+  // paper's evaluation) at the top level, the same set on the apparent angle beside them
   edem::io::json_object s;
-  s.set("test", "plywood-sheathed shear wall, tie-rod set-up, monotonic loading (METHOD.md 6.3)");
-  std::string error;
-  std::optional<edem::characteristic_values> cv;
-  try {
-    edem::specimens::shear_wall_result r;
-    r.displacement = d;
-    r.load = P;
-    cv = edem::specimens::evaluate(r, p);
-  } catch (const std::exception& e) {
-    error = e.what();
-  }
-  if (cv) {
-    const auto& c = *cv;
-    s.set("Pmax_kN", c.Pmax * 1e-3)
+  s.set("test", "plywood-sheathed shear wall, tie-rod set-up, monotonic loading (docs/method.md 6.3)");
+  const auto values = [&](edem::io::json_object& o, const edem::characteristic_values& c) {
+    o.set("Pmax_kN", c.Pmax * 1e-3)
         .set("d_Pmax_mm", c.d_Pmax * 1e3)
+        .set("gamma_Pmax_rad", c.gamma_Pmax)
         .set("Py_kN", c.Py * 1e-3)
         .set("dy_mm", c.dy * 1e3)
+        .set("gamma_y_rad", c.gamma_y)
         .set("K_kN_per_mm", c.K * 1e-6)
         .set("Pu_kN", c.Pu * 1e-3)
         .set("du_mm", c.du * 1e3)
+        .set("gamma_u_rad", c.gamma_u)
         .set("du_from", std::string(edem::to_string(c.du_from)))
         .set("dv_mm", c.dv * 1e3)
         .set("mu", c.mu)
         .set("Ds", c.Ds);
-    if (c.P_1_150) s.set("P1_150_kN", *c.P_1_150 * 1e-3); else s.set_null("P1_150_kN");
-    if (c.P_1_120) s.set("P1_120_kN", *c.P_1_120 * 1e-3); else s.set_null("P1_120_kN");
-    s.set("P0_kN", c.P0 * 1e-3)
+    if (c.P_1_150) o.set("P1_150_kN", *c.P_1_150 * 1e-3); else o.set_null("P1_150_kN");
+    if (c.P_1_120) o.set("P1_120_kN", *c.P_1_120 * 1e-3); else o.set_null("P1_120_kN");
+    o.set("P0_kN", c.P0 * 1e-3)
         .set("P0_from", std::string(edem::to_string(c.P0_from)))
         .set("wall_ratio", c.wall_ratio)
         .set("cut_at_ultimate_angle", c.cut_at_ultimate_angle);
-  } else {
-    s.set("error", "characteristic values could not be evaluated: " + error);
+  };
+  using edem::specimens::shear_angle;
+  const auto evaluate = [&](shear_angle on, std::string& error) -> std::optional<edem::characteristic_values> {
+    try {
+      return edem::specimens::evaluate_on_angle(
+          on == shear_angle::actual ? recorded.actual_angle : ang, P, p);
+    } catch (const std::exception& e) {
+      error = e.what();
+      return std::nullopt;
+    }
+  };
+  std::string error, error_apparent;
+  const std::optional<edem::characteristic_values> cv = evaluate(shear_angle::actual, error);
+  const std::optional<edem::characteristic_values> cv_apparent = evaluate(shear_angle::apparent, error_apparent);
+  s.set("evaluated_on", edem::specimens::to_string(shear_angle::actual));
+  if (cv) values(s, *cv);
+  else s.set("error", "characteristic values could not be evaluated: " + error);
+  {
+    edem::io::json_object a;
+    a.set("evaluated_on", edem::specimens::to_string(shear_angle::apparent));
+    if (cv_apparent) values(a, *cv_apparent);
+    else a.set("error", "characteristic values could not be evaluated: " + error_apparent);
+    s.set("apparent_angle", a);
   }
   // the same on load - drag: what the wall itself carries (particle damping acts on
   // absolute velocity, so the rod also pushes the drag sum C_i v_x,i): a diagnostic only
   try {
-    edem::specimens::shear_wall_result r;
-    r.displacement = d;
-    for (std::size_t k = 0; k < P.size(); ++k) r.load.push_back(P[k] - drag[k]);
-    const auto c = edem::specimens::evaluate(r, p);
+    std::vector<double> carried(P.size());
+    for (std::size_t k = 0; k < P.size(); ++k) carried[k] = P[k] - drag[k];
+    const auto c = edem::specimens::evaluate_on_angle(recorded.actual_angle, carried, p);
     edem::io::json_object dc;
-    dc.set("note", "characteristic values of (load - damping drag): the wall without the drag")
+    dc.set("note", "characteristic values of (load - damping drag) on the actual angle: the wall without the drag")
         .set("Pmax_kN", c.Pmax * 1e-3).set("Py_kN", c.Py * 1e-3).set("Pu_kN", c.Pu * 1e-3)
         .set("Ds", c.Ds);
     if (c.P_1_150) dc.set("P1_150_kN", *c.P_1_150 * 1e-3);
     s.set("drag_corrected", dc);
   } catch (const std::exception& e) {
     s.set("drag_corrected_error", std::string(e.what()));
+  }
+  {
+    double rock_peak = 0, lift = 0, sink = 0, rod = 0;
+    std::size_t at_peak = 0;
+    for (std::size_t k = 0; k < rec.samples.size(); ++k) {
+      const auto& q = rec.samples[k];
+      if (q.load > rec.samples[at_peak].load) at_peak = k;
+      lift = std::max(lift, q.left_foot_v);
+      sink = std::min(sink, q.right_foot_v);
+      rod = std::max(rod, q.tie_rod_left);
+    }
+    if (!rec.samples.empty()) rock_peak = rec.samples[at_peak].rocking;
+    edem::io::json_object r;
+    r.set("rocking_at_Pmax_rad", rock_peak)
+        .set("rocking_over_apparent_angle_at_Pmax",
+             rec.samples.empty() || rec.samples[at_peak].angle == 0.0 ? 0.0 : rock_peak / rec.samples[at_peak].angle)
+        .set("max_left_foot_lift_mm", lift * 1e3)
+        .set("max_right_foot_sink_mm", -sink * 1e3)
+        .set("max_tie_rod_kN", rod * 1e-3);
+    s.set("rocking", r);
   }
   s.set("n_failures", failures.size());
   if (!failures.empty()) {
@@ -307,9 +371,20 @@ int run(int argc, char** argv) {
       .set("member_spacing_m", p.member_spacing).set("panel_thickness_m", p.panel_thickness)
       .set("panel_shear_modulus_Pa", p.panel_shear_modulus).set("panel_density_kg_m3", p.panel_density)
       .set("cell_m", p.cell).set("nail_spacing_m", p.nail_spacing).set("nail", "CN50 (Table 1)")
-      .set("nail_d3_m", p.nail_d3).set("joint", "C120 (Table 2), pentalinear axial + linear shear")
+      .set("nail_d3_m", p.nail_d3)
+      .set("joint", "C120 (Table 2): tension side (tension only) + linear shear; compression by the bearing")
       .set("joint_shear_stiffness_N_per_m", p.joint_shear_stiffness)
-      .set("embedment_beyond_d5", p.embedment_extend ? "extend" : "hold")
+      .set("bearing", edem::specimens::to_string(p.bearing))
+      .set("bearing_stiffness_N_per_m", edem::bearing::initial_stiffness(wall.bearing_parameters()))
+      .set("bearing_elastic_limit_N", wall.bearing_parameters().p1)
+      .set("bearing_e90_Pa", p.bearing_e90).set("bearing_fc90_Pa", p.bearing_fc90)
+      .set("bearing_kc90", p.bearing_kc90).set("bearing_post_yield_ratio", p.bearing_post_yield_ratio)
+      .set("table2_bearing_beyond_d5", p.embedment_extend ? "extend" : "hold")
+      .set("tie_rod", edem::specimens::to_string(p.tie_rod))
+      .set("tie_rod_diameter_m", p.tie_rod_diameter).set("tie_rod_modulus_Pa", p.tie_rod_modulus)
+      .set("tie_rod_stiffness_N_per_m", wall.tie_rod_stiffness())
+      .set("tie_rod_anchor_y_m", p.tie_rod_anchor_y)
+      .set("load_at", p.load_at_column_top ? "column-top" : "beam")
       .set("rod_stiffness_N_per_m", p.rod_stiffness).set("rod_length_m", p.rod_length)
       .set("rod_point_mass_kg", p.rod_point_mass).set("rate_m_per_s", p.rate)
       .set("max_displacement_m", p.max_displacement).set("dt_requested_s", p.dt)
@@ -324,7 +399,8 @@ int run(int argc, char** argv) {
     for (const double v : P) P_kN.push_back(v * 1e-3);
     edem::io::svg_plot plot("Shear wall: load vs shear deformation angle",
                             "shear deformation angle [rad]", "load [kN]");
-    plot.add_series("simulation", ang, P_kN, {.colour = "#0072b2"});
+    plot.add_series("actual angle (rocking removed)", recorded.actual_angle, P_kN, {.colour = "#0072b2"});
+    plot.add_series("apparent angle", ang, P_kN, {.colour = "#999999", .dashed = true});
     if (cv) {
       const auto& c = *cv;
       const double H = p.height;
@@ -335,7 +411,7 @@ int run(int argc, char** argv) {
       plot.annotate(c.gamma_v, c.Pu * 1e-3, "Pu", "#cc79a7");
       plot.add_vline(c.gamma_u, "du", "#666666");
     }
-    for (const auto& f : failures) plot.annotate(f.displacement / p.height, f.load * 1e-3, "", "#e69f00");
+    for (const auto& f : failures) plot.annotate(f.actual_angle, f.load * 1e-3, "", "#e69f00");
     plot.set_legend(edem::io::legend_position::bottom_right);
     plot.save(out / "curve.svg");
   }
@@ -348,24 +424,28 @@ int run(int argc, char** argv) {
     std::printf("  first failure: %s %zu at (%.3f, %.3f) m, A at %.2f mm, load %.3f kN\n",
                 failures.front().kind(), failures.front().id, failures.front().x, failures.front().y,
                 failures.front().displacement * 1e3, failures.front().load * 1e-3);
-  if (cv) {
+  if (cv && cv_apparent) {
     const auto& c = *cv;
-    std::printf("\n  characteristic values (METHOD.md 7)\n");
-    std::printf("  Pmax   %8.3f kN  at %7.2f mm\n", c.Pmax * 1e-3, c.d_Pmax * 1e3);
-    std::printf("  Py     %8.3f kN  dy %7.2f mm   K %.4f kN/mm\n", c.Py * 1e-3, c.dy * 1e3, c.K * 1e-6);
-    std::printf("  Pu     %8.3f kN  dv %7.2f mm   du %7.2f mm (%s)\n", c.Pu * 1e-3, c.dv * 1e3,
-                c.du * 1e3, std::string(edem::to_string(c.du_from)).c_str());
-    std::printf("  mu     %8.3f     Ds %.3f\n", c.mu, c.Ds);
-    if (c.P_1_150) std::printf("  P1/150 %8.3f kN\n", *c.P_1_150 * 1e-3);
-    if (c.P_1_120) std::printf("  P1/120 %8.3f kN\n", *c.P_1_120 * 1e-3);
-    std::printf("  P0     %8.3f kN  (%s)   wall ratio %.3f\n", c.P0 * 1e-3,
-                std::string(edem::to_string(c.P0_from)).c_str(), c.wall_ratio);
+    const auto& a = *cv_apparent;
+    std::printf("\n  characteristic values (docs/method.md 7)   actual angle   apparent angle\n");
+    std::printf("  Pmax [kN]                               %8.3f        %8.3f\n", c.Pmax * 1e-3, a.Pmax * 1e-3);
+    std::printf("  gamma at Pmax [rad]                     %8.4f        %8.4f\n", c.gamma_Pmax, a.gamma_Pmax);
+    std::printf("  Py [kN]                                 %8.3f        %8.3f\n", c.Py * 1e-3, a.Py * 1e-3);
+    std::printf("  Pu [kN]                                 %8.3f        %8.3f\n", c.Pu * 1e-3, a.Pu * 1e-3);
+    std::printf("  mu / Ds                           %6.3f / %.3f  %6.3f / %.3f\n", c.mu, c.Ds, a.mu, a.Ds);
+    if (c.P_1_150 && a.P_1_150)
+      std::printf("  P1/150 [kN]                             %8.3f        %8.3f\n", *c.P_1_150 * 1e-3, *a.P_1_150 * 1e-3);
+    if (c.P_1_120 && a.P_1_120)
+      std::printf("  P1/120 [kN]                             %8.3f        %8.3f\n", *c.P_1_120 * 1e-3, *a.P_1_120 * 1e-3);
+    std::printf("  P0 [kN] / wall ratio              %6.3f / %.3f  %6.3f / %.3f  (P0 from %s)\n", c.P0 * 1e-3,
+                c.wall_ratio, a.P0 * 1e-3, a.wall_ratio, std::string(edem::to_string(c.P0_from)).c_str());
   } else {
-    std::fprintf(stderr, "shear_wall: characteristic values could not be evaluated: %s\n", error.c_str());
+    std::fprintf(stderr, "shear_wall: characteristic values could not be evaluated: %s\n",
+                 (cv ? error_apparent : error).c_str());
   }
   std::printf("\n  wrote %s/{summary.json, curve.csv, failures.csv, curve.svg, failures.svg%s}\n",
               out.string().c_str(), vtk ? ", wall.pvd, vtk/" : "");
-  return cv ? 0 : 1;
+  return cv && cv_apparent ? 0 : 1;
 }
 
 }  // namespace

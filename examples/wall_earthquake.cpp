@@ -224,7 +224,7 @@ int run(int argc, char** argv) {
       .add("--sample-ms", sample_ms).add("--d3-mm", d3_mm).add("--cell-mm", cell_mm)
       .add("--spacing-mm", spacing_mm).add("--nail-spacing-mm", nail_mm).add("--vtk-every", vtk_every);
   const edem_examples::checkpointing ckpt(out, checkpoint_every, resume,
-                                          "edem examples/wall_earthquake run record v1", settings);
+                                          "edem examples/wall_earthquake run record v2", settings);
   eio::ensure_directory(out);
   const auto clock0 = std::chrono::steady_clock::now();
 
@@ -252,7 +252,7 @@ int run(int argc, char** argv) {
   };
   for (const auto& s : rec.samples) drift_row(s);
   drift_csv.flush();
-  edem_examples::failure_log fail_csv(out / "failures.csv", "order,time_s,drift_mm,kind,id,x_m,y_m", false,
+  edem_examples::failure_log fail_csv(out / "failures.csv", "order,time_s,drift_mm,kind,id,member,x_m,y_m", false,
                                       rec.failures);
   edem_examples::vtk_series<wall_type> vtk(out, vtk_every, rec.snapshots);
 

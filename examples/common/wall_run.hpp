@@ -49,12 +49,14 @@ using edem::specimens::shear_wall_sample;
 
 /// Recorded samples as columns, for the evaluation and the plots.
 struct sample_columns {
-  std::vector<double> time, displacement, angle, load, drive, drag;
+  std::vector<double> time, displacement, angle, actual_angle, rocking, load, drive, drag;
   explicit sample_columns(const std::vector<shear_wall_sample>& samples) {
     for (const auto& s : samples) {
       time.push_back(s.time);
       displacement.push_back(s.displacement);
       angle.push_back(s.angle);
+      actual_angle.push_back(s.actual_angle);
+      rocking.push_back(s.rocking);
       load.push_back(s.load);
       drive.push_back(s.drive);
       drag.push_back(s.drag);
@@ -160,7 +162,8 @@ class vtk_series {
 /// once, so a killed run leaves it complete but for the line being written.
 class failure_log {
  public:
-  /// Columns: order, time_s, displacement (header's name), [load_kN,] kind, id, x_m, y_m. A
+  /// Columns: order, time_s, displacement (header's name), [load_kN,] kind, id, member, x_m,
+  /// y_m (member: the frame member a nail goes into, or the joint's name). A
   /// resumed run's `list` holds the failures up to the checkpoint: they are written first.
   failure_log(std::filesystem::path path, std::string_view header, bool with_load,
               std::vector<shear_wall_failure>& list)
@@ -192,11 +195,12 @@ class failure_log {
   void write(const shear_wall_failure& f) {
     char line[200];
     if (m_with_load)
-      std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%.17g,%s,%zu,%.17g,%.17g\n", f.order, f.time,
-                    f.displacement * 1e3, f.load * 1e-3, f.kind(), f.id, f.x, f.y);
+      std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%.17g,%s,%zu,%s,%.17g,%.17g\n", f.order,
+                    f.time, f.displacement * 1e3, f.load * 1e-3, f.kind(), f.id, f.member.c_str(),
+                    f.x, f.y);
     else
-      std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%s,%zu,%.17g,%.17g\n", f.order, f.time,
-                    f.displacement * 1e3, f.kind(), f.id, f.x, f.y);
+      std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%s,%zu,%s,%.17g,%.17g\n", f.order, f.time,
+                    f.displacement * 1e3, f.kind(), f.id, f.member.c_str(), f.x, f.y);
     m_out << line;
   }
 
@@ -312,7 +316,9 @@ class record_writer {
   record_writer& samples(const std::vector<shear_wall_sample>& ss) {
     m_w.put<std::uint64_t>(ss.size());
     for (const auto& s : ss)
-      m_w.put(s.step).put(s.time).put(s.displacement).put(s.angle).put(s.load).put(s.drive).put(s.drag);
+      m_w.put(s.step).put(s.time).put(s.displacement).put(s.angle).put(s.load).put(s.drive).put(s.drag)
+          .put(s.left_foot_v).put(s.right_foot_v).put(s.rocking).put(s.actual_angle)
+          .put(s.tie_rod_left).put(s.tie_rod_right);
     return *this;
   }
   /// Columns of values recorded with the samples (of the same length).
@@ -324,7 +330,8 @@ class record_writer {
     m_w.put<std::uint64_t>(fs.size());
     for (const auto& f : fs)
       m_w.put(f.order).put(f.step).put(f.time).put(f.displacement).put(f.load).put(f.is_nail)
-          .put<std::uint64_t>(f.id).put(f.x).put(f.y).put(f.deformation);
+          .put<std::uint64_t>(f.id).put(f.x).put(f.y).put(f.deformation).put_string(f.member)
+          .put(f.actual_angle);
     return *this;
   }
   record_writer& snapshots(const snapshot_state& s) {
@@ -392,6 +399,12 @@ class record_reader {
       s.load = m_r.get<double>("sample load");
       s.drive = m_r.get<double>("sample drive");
       s.drag = m_r.get<double>("sample drag");
+      s.left_foot_v = m_r.get<double>("sample left foot");
+      s.right_foot_v = m_r.get<double>("sample right foot");
+      s.rocking = m_r.get<double>("sample rocking");
+      s.actual_angle = m_r.get<double>("sample actual angle");
+      s.tie_rod_left = m_r.get<double>("sample left tie-rod");
+      s.tie_rod_right = m_r.get<double>("sample right tie-rod");
     }
     return *this;
   }
@@ -420,6 +433,8 @@ class record_reader {
       f.x = m_r.get<double>("failure x");
       f.y = m_r.get<double>("failure y");
       f.deformation = m_r.get<double>("failure deformation");
+      f.member = m_r.get_string("failure member");
+      f.actual_angle = m_r.get<double>("failure actual angle");
       fs.push_back(f);
     }
     return *this;

@@ -18,30 +18,31 @@ if(NOT EXAMPLE OR NOT EXE OR NOT OUT)
 endif()
 set(coarse --nail-spacing-mm 300 --cell-mm 300 --spacing-mm 300)
 if(EXAMPLE STREQUAL "shear_wall")
-  # 300000 steps; nail failures from t = 2.748 s to 2.775 s; checkpoints every 69200 steps,
-  # the last at 276800 (t = 2.768 s) in the middle of the failure cascade (4 before, 8 after);
-  # snapshots every 50000 steps: 6 before the checkpoint, the last (step 300000) after it.
-  set(opts ${coarse} --max-disp-mm 150 --rate-mm-per-s 50 --vtk-every 50000 --checkpoint-every 69200)
-  set(resume_step 276800)
+  # 300000 steps; nail failures from t = 2.4718 s to 2.4844 s; a checkpoint every 247750
+  # steps, so the last (and only) one is at 247750 (t = 2.4775 s) in the middle of the failure
+  # cascade (4 before, 8 after); snapshots every 50000 steps: 5 before the checkpoint, those
+  # at steps 250000 and 300000 after it.
+  set(opts ${coarse} --max-disp-mm 150 --rate-mm-per-s 50 --vtk-every 50000 --checkpoint-every 247750)
+  set(resume_step 247750)
   set(min_failures 3)
-  set(snapshots 6)
+  set(snapshots 5)
   set(curve curve.csv)
   set(files curve.csv failures.csv curve.svg failures.svg)
 elseif(EXAMPLE STREQUAL "cyclic_wall")
   # one cycle at each of the 7 amplitudes and the push to 1/15 rad at 50 mm/s: 1544445 steps;
-  # checkpoints every 100000, the last at 1500000 (t = 15.0 s) in the push, after the first
-  # nail failure (t = 14.93 s) and before the others (t = 15.12 s); the pinching nail
-  # hysteresis carries the state of all the cycles before.
-  set(opts ${coarse} --rate-mm-per-s 50 --cycles 1 --checkpoint-every 100000)
-  set(resume_step 1500000)
+  # a checkpoint every 1472000 steps, the last (and only) one at 1472000 (t = 14.72 s) in the
+  # push, after the first nail failure (t = 14.702 s) and before the others (t = 14.746 s to
+  # 14.750 s); the pinching nail hysteresis carries the state of all the cycles before.
+  set(opts ${coarse} --rate-mm-per-s 50 --cycles 1 --checkpoint-every 1472000)
+  set(resume_step 1472000)
   set(min_failures 1)
   set(snapshots 0)
   set(curve curve.csv)
   set(files curve.csv failures.csv cycles.csv envelope.csv hysteresis.svg)
 elseif(EXAMPLE STREQUAL "wall_earthquake")
-  # 6 s of synthetic record at 0.8 g: nail failures from t = 3.18 s, the run stops early at
+  # 6 s of synthetic record at 0.8 g: nail failures from t = 3.15 s, the run stops early at
   # twice the collapse angle at step 430000; checkpoints every 190000 steps, the last at
-  # 380000 (t = 3.8 s) after 12 failures, 2 more after it; snapshots every 100000 steps:
+  # 380000 (t = 3.8 s) after 12 failures, 2 more after it (t = 3.845 s and 3.854 s); snapshots every 100000 steps:
   # 4 before the checkpoint, then step 400000 and the final shape at the stop.
   set(opts ${coarse} --noise-s 6 --quiet-s 1 --pga-g 0.8 --vtk-every 100000 --checkpoint-every 190000)
   set(resume_step 380000)

@@ -101,8 +101,10 @@ TEST_CASE("checkpoint: struct fields are decomposed one by one (no padding bytes
   using wall = shear_wall::model_type;
   using nail_store = wall::store_type<shear_wall::nail_spring>;
   using joint_store = wall::store_type<shear_wall::joint_axial>;
-  // pentalinear params: 10 doubles and an enum (4 bytes of padding in memory)
-  static_assert(field_count<joint_store::params_type>() == 11);
+  using bearing_store = wall::store_type<shear_wall::bearing_spring>;
+  // bearing params: 4 doubles and a one-byte enum (7 bytes of padding in memory)
+  static_assert(field_count<bearing_store::params_type>() == 5);
+  static_assert(field_count<joint_store::params_type>() == 6);  // the clamp's trilinear tension side
   static_assert(field_count<nail_store::params_type>() == 6);  // trilinear: d1 p1 d2 p2 d3 p3
   static_assert(field_count<nail_store::reference_type>() == 1);  // slip: the offset vector
   // the file does not depend on padding: two builds of the same wall give the same bytes

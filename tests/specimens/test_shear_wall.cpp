@@ -68,25 +68,30 @@ TEST_CASE("shear wall: builder counts of the full wall, by hand") {
   // panel: grid lines through the nails: 7 x 18 nodes
   CHECK(w.panel().nx() == 6);
   CHECK(w.panel().ny() == 17);
-  // frame: 7 + 7 + 18 + 18 particles, panel 126, loading point 1
+  // frame: 7 + 7 + 18 + 18 particles, panel 126, loading point 1, tie-rod anchor 1
   CHECK(w.sill().nodes.size() == 7);
   CHECK(w.beam().nodes.size() == 7);
   CHECK(w.left_column().nodes.size() == 18);
   CHECK(w.right_column().nodes.size() == 18);
-  CHECK(w.particle_count() == 50 + 126 + 1);
+  CHECK(w.particle_count() == 50 + 126 + 1 + 1);
   // normal springs: frame 6 + 6 + 17 + 17, panel 6*18 + 7*17 + 2*6*17, rod 1
   CHECK(w.model().springs<shear_wall::normal>().size() == 46 + (108 + 119 + 204) + 1);
   // rotational: one per interior frame particle
   CHECK(w.model().springs<shear_wall::rotational>().size() == 5 + 5 + 16 + 16);
-  // four C120 joints, each an axial and a shear spring
+  // four C120 joints, each an axial and a shear spring, and a bearing at each column end
   CHECK(w.joints().size() == 4);
   CHECK(w.model().springs<shear_wall::joint_axial>().size() == 4);
   CHECK(w.model().springs<shear_wall::joint_shear>().size() == 4);
-  // A is the top of the left column, the rod runs from A
-  CHECK(w.node_a() == w.left_column().last());
+  CHECK(w.model().springs<shear_wall::bearing_spring>().size() == 4);
+  // A is the beam's particle at the top-left corner; the loading rod and the tie-rod hold it
+  CHECK(w.node_a() == w.beam().first());
   const auto& rod = w.model().springs<shear_wall::normal>().nodes[w.loading_spring()];
   CHECK(rod[0] == w.node_a());
   CHECK(rod[1] == w.loading_point());
+  REQUIRE(w.model().springs<shear_wall::tie_rod_spring>().size() == 1);
+  CHECK(w.model().springs<shear_wall::tie_rod_spring>().nodes[w.tie_rod_left()][1] == w.node_a());
+  // an M16 rod, E 210 GPa, from 50 mm below the sill's centre-line to A: E A / L by hand
+  CHECK(w.tie_rod_stiffness() == doctest::Approx(210e9 * 3.14159265358979 * 0.016 * 0.016 / 4 / 2.55).epsilon(1e-12));
   // dt = 1e-5 s is stable for the default wall; 2e6 steps to 200 mm at 10 mm/s
   CHECK(w.stable_dt() > 1e-5);
   CHECK_FALSE(w.dt_reduced());

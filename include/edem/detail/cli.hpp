@@ -9,8 +9,8 @@
 ///     if (!cli.parse(argc, argv)) return 0;                 // --help was printed
 ///     std::filesystem::path out = cli.out();
 ///
-/// Accepted: `--out DIR`, `--key value` or `--key=value` for the registered numeric
-/// options, `--help` / `-h`. Anything else (an unknown option, a missing or non-numeric or
+/// Accepted: `--out DIR`, `--key value` or `--key=value` for the registered numeric and
+/// word (one of a list) options, `--help` / `-h`. Anything else (an unknown option, a missing or non-numeric or
 /// non-finite value, a positional argument) throws std::invalid_argument naming it, so a
 /// typo never silently runs the default case.
 
@@ -49,6 +49,14 @@ class cli {
     return add(std::move(name), &value, std::move(help));
   }
 
+  /// Registers `--name <word>`, one of `choices`; `value` holds the default.
+  cli& option(std::string name, std::string& value, std::string help,
+              std::vector<std::string> choices) {
+    add(name, &value, std::move(help) + " (" + join(choices) + ")");
+    m_choices.push_back({std::move(name), std::move(choices)});
+    return *this;
+  }
+
   /// Parses argv. Returns false if --help was given (usage written to `help_out`), true to
   /// run. Throws std::invalid_argument on any bad argument.
   bool parse(int argc, const char* const* argv, std::ostream& help_out = std::cout) {
@@ -85,8 +93,16 @@ class cli {
         m_out = std::filesystem::path(std::string(text));
         continue;
       }
-      std::visit([&](auto* p) { *p = parse_number<std::remove_pointer_t<decltype(p)>>(dashed, text); },
-                 e->target);
+      if (auto* word = std::get_if<std::string*>(&e->target)) {
+        **word = parse_choice(dashed, std::string(name), text);
+        continue;
+      }
+      std::visit(
+          [&](auto* p) {
+            using T = std::remove_pointer_t<decltype(p)>;
+            if constexpr (!std::is_same_v<T, std::string>) *p = parse_number<T>(dashed, text);
+          },
+          e->target);
     }
     return true;
   }
@@ -115,7 +131,7 @@ class cli {
  private:
   struct entry {
     std::string name;
-    std::variant<double*, int*> target;
+    std::variant<double*, int*, std::string*> target;
     std::string help;
   };
 
@@ -154,12 +170,36 @@ class cli {
     }
   }
 
+  std::string parse_choice(const std::string& option, const std::string& name,
+                           std::string_view text) const {
+    for (const auto& c : m_choices)
+      if (c.name == name)
+        for (const auto& w : c.allowed)
+          if (w == text) return w;
+    std::string allowed;
+    for (const auto& c : m_choices)
+      if (c.name == name) allowed = join(c.allowed);
+    throw std::invalid_argument("option '" + option + "': '" + std::string(text) +
+                                "' is not one of " + allowed);
+  }
+
   static std::string show_default(double v) {
     std::ostringstream os;
     os << v;  // shortest of %g with 6 digits: 7.5, 0.1, 1e-07
     return os.str();
   }
   static std::string show_default(int v) { return std::to_string(v); }
+  static std::string show_default(const std::string& v) { return v; }
+  static std::string join(const std::vector<std::string>& words) {
+    std::string out;
+    for (const auto& w : words) out += (out.empty() ? "" : "|") + w;
+    return out;
+  }
+  struct choice_list {
+    std::string name;
+    std::vector<std::string> allowed;
+  };
+  std::vector<choice_list> m_choices;
 
   std::string m_program;
   std::string m_description;

@@ -1,61 +1,82 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Plywood-sheathed shear wall, tie-rod set-up (METHOD.md section 6, test 3, and section 7).
+/// Plywood-sheathed shear wall, tie-rod set-up (docs/method.md sections 6 and 7; the whole
+/// specimen, with every default's source, in docs/shear_wall.md).
 ///
 /// **Geometry (centre-lines).** The frame is modelled on its member axes: columns at x = 0
 /// and x = width (900 mm), sill at y = 0, beam at y = height (2500 mm); these are centre-line
 /// dimensions (the outer dimensions are one member depth, 100 mm, larger). Every member is a
 /// particle chain (build/frame_member.hpp) with its own particles at the frame joints, so the
-/// four column ends are joined to the sill and the beam by C120 clamps (two linked springs,
-/// laws/frame_joint.hpp) and not by shared particles; the joints carry no moment (pinned).
+/// four column ends are joined to the sill and the beam by springs, not by shared particles;
+/// the joints carry no moment (pinned).
 ///
 /// **Panel and nails.** One plywood panel covering the centre-line rectangle, a lattice
-/// (build/panel.hpp) whose grid lines pass through every nail point; CN50 nails at the
-/// panel's perimeter, every `nail_spacing` at most (150 mm: 6 intervals along the 900 mm
-/// edges, 17 of 147.06 mm along the 2500 mm edges: 46 nails), each a trilinear slip spring
-/// between a panel node and a frame node that start coincident. In a 2-D chain model a frame
-/// particle exists only on the member axis, so the nails are put on the axes (in a real wall
-/// they are 10-50 mm from it: that offset is neglected). Nails on the bottom/top edges go
-/// into the sill/beam, on the sides into the columns; the four corner nails go into the sill
-/// (bottom) and the beam (top): members are passed to add_nails in the order sill, beam, left
-/// column, right column.
+/// (build/panel.hpp) whose grid lines pass through every nail point; nails at the panel's
+/// perimeter, every `nail_spacing` at most (150 mm: 6 intervals along the 900 mm edges, 17 of
+/// 147.06 mm along the 2500 mm edges: 46 nails), each a slip spring between a panel node and
+/// a frame node that start coincident. The nail law is the class template's argument and its
+/// parameters the constructor's (CN50 of Table 1 by default for the trilinear envelope laws).
+/// In a 2-D chain model a frame particle exists only on the member axis, so the nails are put
+/// on the axes (in a real wall they are 10-50 mm from it: that offset is neglected). Nails on
+/// the bottom/top edges go into the sill/beam, on the sides into the columns; the four corner
+/// nails go into the sill (bottom) and the beam (top).
+///
+/// **Column ends: clamp and bearing, two components.** At each column end a C120 clamp
+/// (Table 2) joins the column to the sill or beam: its axial component carries TENSION only
+/// (tension_only<trilinear> on Table 2's tension side, fracture at D3 = 18 mm) and a linear
+/// shear component resists sliding (both removed together when the clamp breaks). The
+/// compression of a column end goes into the sill (or the beam) through a separate bearing
+/// spring (laws/bearing.hpp), which stays after a clamp has broken. `bearing` chooses it:
+/// - `wall_bearing::embedment` (default): from the timber's properties across the grain
+///   (params/timber.hpp): k = E90 b l / h (the column's 100 x 100 mm end pressing the 100 mm
+///   deep sill through its depth: 37 kN/mm with C24's E90,mean 0.37 GPa), elastic up to
+///   kc,90 fc,90,k b l_ef (EN 1995-1-1 6.1.5: 1.25 x 2.5 MPa x 100 x 130 mm = 40.6 kN), then
+///   hardening at a tenth of k (assumption);
+/// - `wall_bearing::table2`: Table 2's compression side (12 kN at 2 mm, 25 kN at 16 mm, then
+///   held: `embedment_extend` extends it), which is the embedment the paper took from the
+///   literature for all three fasteners alike: the paper's own model of the bearing.
+///   The two components then reproduce the paper's pentalinear joint spring, except that the
+///   compression side survives a tension fracture of the clamp.
 ///
 /// **Supports and load.** Every sill particle is fixed (sill fixed to the base). Node A is
-/// the top particle of the left column; a one-sided roller stops it from moving up (the
-/// tie-rod). The load is applied at A through an extra normal spring (the loading rod, in
-/// the normal-spring store) from a loading point placed `rod_length` to the RIGHT of A and
-/// driven in +x at `rate` (prescribed displacement), its y fixed: the rod pulls A to the
-/// right, so the measured load, the rod's tension, is positive, and the left column is the
-/// one that would lift (blocked by the tie-rod). The rod is a spring, not a contact, so it
-/// passing over the beam is immaterial.
+/// the beam's particle at the top-left corner (the test rig loads and holds the wall's top
+/// beam; `load_at_column_top` uses the left column's top particle instead). The load is
+/// applied at A through an extra normal spring (the loading rod) from a loading point placed
+/// `rod_length` to the RIGHT of A and driven in +x at `rate` (prescribed displacement), its y
+/// fixed: the rod pulls A to the right, so the measured load, the rod's tension, is positive,
+/// and the left side is the one that would lift. The uplift is held by the tie-rod
+/// (`tie_rod`):
+/// - `wall_tie_rod::rod` (default): a tension-only steel rod pinned to a fixed anchor
+///   straight below A (at `tie_rod_anchor_y`, the underside of the sill) and to A, as in the
+///   test rig: it pivots on its anchor, so A may follow the column's arc. Stiffness E A / L of
+///   a 16 mm steel rod (210 GPa, 2.55 m: 16.6 MN/m; the rig's rod size is an assumption);
+/// - `wall_tie_rod::roller`: the paper's wording, a one-sided roller at fixed height on A.
+///   As the column tilts by gamma its top must then stay at y = H, which forces the column's
+///   foot up by about H gamma^2 / 2 (3 mm at 1/20 rad) against the clamp's tension.
+/// `tie_rod_right` adds the same restraint on the top-right corner (reversed loading).
 ///
 /// **Damping.** `particle_viscous` (C_i = 2 h sqrt(m_i k_i), k_i = the sum of the initial
 /// stiffnesses at particle i). It acts on the absolute velocity, so during the drive it adds
 /// a drag sum_i C_i v_x,i to what the loading rod must supply: the run records that drag
-/// (`drag` in every sample, and its maximum) so it can be compared with the load. With the
-/// default h = 0.01 it is about 0.15 kN at 10 mm/s in the default wall (~2 % of Pmax;
-/// transient peaks of ~0.5 kN at nail failures), and it scales with the drive speed. The
-/// default h is a round value, not fitted to any result: small enough that the drag stays a
-/// few per cent of the load, large enough that the wall's response stays quasi-static
-/// (the per-particle k_i are the large local stiffnesses, so even h = 0.01 damps the wall's
-/// first sway mode heavily: a rough estimate gives a damping ratio of order 1). `spring_dashpot` (relative velocity only, no drag) would need
-/// another model type: the policy is a template argument of model_type.
+/// (`drag` in every sample) so it can be compared with the load; it scales with the drive
+/// speed. The default h = 0.01 is a round value, not fitted to any result: small enough that
+/// the drag stays a few per cent of the load, large enough that the response stays
+/// quasi-static. For ground motion h = 0.01 over-damps the sway mode; examples/
+/// wall_earthquake.cpp uses h = 0.0003 (about 5 % of critical, measured).
 ///
-/// **Cyclic and dynamic runs** (backward-compatible additions). `shear_wall_params::drive`
-/// replaces the constant-rate drive by any displacement history of the loading point
-/// (loading/protocol.hpp), `tie_rod_right` adds the second tie-rod for reversed loading,
-/// `loading_rod = false` removes the rod for ground-motion runs (model().
-/// set_ground_acceleration, loading/ground_motion.hpp), `top_mass` adds a storey mass on the
-/// beam. The nail law is the class template's argument (basic_shear_wall<NailLaw>): the
-/// default trilinear is nonlinear elastic on its envelope, so for cyclic loading use
-/// trilinear_with<slip_pinching> (hysteresis.hpp), which dissipates energy in every loop.
-/// For ground motion note the damping remark below: h = 0.01 over-damps the sway mode;
-/// examples/wall_earthquake.cpp uses h = 0.0003 (about 5 % of critical, measured).
+/// **Cyclic and dynamic runs.** `drive` replaces the constant-rate drive by any displacement
+/// history of the loading point (loading/protocol.hpp), `tie_rod_right` adds the second
+/// tie-rod for reversed loading, `loading_rod = false` removes the rod for ground-motion runs
+/// (model().set_ground_acceleration), `top_mass` adds a storey mass on the beam. For cyclic
+/// loading use a hysteretic nail law, basic_shear_wall<trilinear_with<slip_pinching>>.
 ///
-/// **What is recorded.** Per sample: time, top displacement of A (m), shear angle =
-/// displacement / height (rad), load (N), loading point displacement, damping drag. Every
-/// fracture: order, step, time, A's displacement, the load, kind (nail or joint), id (index
-/// into `nails()` / `joints()`), position.
+/// **What is recorded.** Per sample: time, A's displacement, the apparent shear angle
+/// gamma = displacement / height, the vertical displacements of the two column feet, the
+/// rocking theta = (v_left - v_right) / width (the wall's rigid rotation, positive in the
+/// sense of a load in +x), the actual shear deformation angle gamma0 = gamma - theta (the
+/// paper evaluates on it), load, loading point displacement, damping drag, tie-rod forces.
+/// Every fracture: order, step, time, A's displacement, the load, kind (nail or joint), id
+/// (index into `nails()` / `joints()`), member, position.
 
 #include "../analysis/characteristic_values.hpp"
 #include "../analysis/envelope.hpp"
@@ -69,14 +90,17 @@
 #include "../kinematics/axial.hpp"
 #include "../kinematics/local_axes.hpp"
 #include "../kinematics/slip.hpp"
+#include "../laws/bearing.hpp"
 #include "../laws/breakable.hpp"
 #include "../laws/frame_joint.hpp"
 #include "../laws/linear.hpp"
 #include "../laws/pentalinear.hpp"
+#include "../laws/tension_only.hpp"
 #include "../laws/trilinear.hpp"
 #include "../model/events.hpp"
 #include "../model/model.hpp"
 #include "../params/paper.hpp"
+#include "../params/timber.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -84,58 +108,110 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace edem::specimens {
 
+/// How the column ends bear on the sill and under the beam (see the file comment).
+enum class wall_bearing {
+  embedment,  ///< from the timber across the grain (params/timber.hpp): the default
+  table2,     ///< Table 2's compression side, the paper's embedment curve
+};
+
+/// How the uplift of the loaded column's top is held (see the file comment).
+enum class wall_tie_rod {
+  rod,     ///< a tension-only rod pinned to a fixed anchor below the column top: the default
+  roller,  ///< a one-sided roller at fixed height (the paper's wording)
+};
+
+/// Which shear angle a curve is evaluated on (docs/method.md section 7).
+enum class shear_angle {
+  actual,    ///< gamma0 = gamma - theta, the rocking removed: the paper's evaluation
+  apparent,  ///< gamma = top displacement / height
+};
+
+inline const char* to_string(wall_bearing b) {
+  return b == wall_bearing::embedment ? "embedment" : "table2";
+}
+inline const char* to_string(wall_tie_rod t) { return t == wall_tie_rod::rod ? "rod" : "roller"; }
+inline const char* to_string(shear_angle a) {
+  return a == shear_angle::actual ? "actual shear deformation angle"
+                                  : "apparent shear deformation angle";
+}
+
 /// Every physical parameter of the wall, SI units, with its default and its source.
 struct shear_wall_params {
-  // ----- frame (METHOD.md 6.3)
-  double width = 0.9;           ///< m, column centre-line distance (METHOD.md: 900 mm wide)
-  double height = 2.5;          ///< m, sill-to-beam centre-line distance (METHOD.md: 2500 mm)
-  double member_width = 0.10;   ///< m, section b (out of plane) (METHOD.md: 10 x 10 cm)
-  double member_depth = 0.10;   ///< m, section h (in plane) (METHOD.md: 10 x 10 cm)
-  double moe = 7.5e9;           ///< Pa, MOE of the members (METHOD.md: 7.5 GPa)
+  // ----- frame (docs/method.md section 6)
+  double width = 0.9;           ///< m, column centre-line distance (900 mm wide)
+  double height = 2.5;          ///< m, sill-to-beam centre-line distance (2500 mm)
+  double member_width = 0.10;   ///< m, section b (out of plane) (10 x 10 cm)
+  double member_depth = 0.10;   ///< m, section h (in plane) (10 x 10 cm)
+  double moe = 7.5e9;           ///< Pa, MOE of the members (the paper: 7.5 GPa)
   double timber_density = 450;  ///< kg/m^3, typical softwood (assumption; sets dynamics only)
   /// m, largest frame particle spacing. 150 mm: the frame then has particles only at the nail
   /// points (147.06 mm on the columns, 150 mm on sill and beam), no extra ones.
   double member_spacing = 0.150;
   // ----- panel
   double panel_thickness = 0.0089;  ///< m, 8.9 mm plywood (the paper's panel-shear test)
-  double panel_shear_modulus = 0.5e9;  ///< Pa, G (METHOD.md: 0.5 GPa)
+  double panel_shear_modulus = 0.5e9;  ///< Pa, G (the paper: 0.5 GPa)
   double panel_density = 550;   ///< kg/m^3, typical structural plywood (assumption; dynamics only)
   /// m, largest lattice cell side. The grid also passes through every nail's x and y, so
   /// with nails every 150 mm the cells are at most 150 x 147 mm whatever this is.
   double cell = 0.150;
   // ----- nails (Table 1)
-  double nail_spacing = 0.150;  ///< m, largest nail spacing along every panel edge (METHOD.md)
-  double nail_d3 = edem::paper::cn50_d3_default_mm * 1e-3;  ///< m, CN50 D3 (assumption, paper.hpp)
-  // ----- frame joints (Table 2, C120 clamp)
+  double nail_spacing = 0.150;  ///< m, largest nail spacing along every panel edge
+  /// m, CN50 D3 (assumption, params/paper.hpp); used by the default nail parameters of the
+  /// trilinear envelope laws only (a law given its own parameters ignores it)
+  double nail_d3 = edem::paper::cn50_d3_default_mm * 1e-3;
+  // ----- frame joints (Table 2, C120 clamp): tension side and shear
+  /// the clamp's axial law on its tension side (tension_only<trilinear>): Table 2's C120
+  trilinear::params<double> clamp = edem::paper::tension_side(edem::paper::c120<double>());
   /// N/m, linear shear component of each C120 joint (perpendicular to the column). The paper
   /// is silent; default = the clamp's initial axial stiffness P1/D1 = 3.2 kN / 0.5 mm
   /// (assumption, a clamp nailed on both faces resists sliding about as it resists pull-out).
   double joint_shear_stiffness = 3.2e3 / 0.5e-3;
-  bool embedment_extend = false;  ///< compression past D5: false = hold P5 (paper silent), true = extend
+  // ----- column-end bearing (compression), see the file comment
+  wall_bearing bearing = wall_bearing::embedment;
+  double bearing_e90 = edem::timber::c24.e90_mean;  ///< Pa, E90,mean of sill and beam (C24)
+  double bearing_fc90 = edem::timber::c24.fc90_k;   ///< Pa, fc,90,k of sill and beam (C24)
+  double bearing_kc90 = 1.25;  ///< -, EN 1995-1-1 6.1.5 (solid softwood, continuous support)
+  double bearing_post_yield_ratio = 0.1;  ///< -, hardening slope / k past F_y (assumption)
+  /// table2 bearing past D5: false = hold P5 (the paper is silent), true = extend the slope
+  bool embedment_extend = false;
+  // ----- tie-rod (uplift of A), see the file comment
+  wall_tie_rod tie_rod = wall_tie_rod::rod;
+  /// m, rod diameter: 16 mm, a common size for test-rig tie-rods (assumption: the paper does
+  /// not describe its rig); its stiffness is E A / L with A = pi d^2 / 4, L = anchor to A
+  double tie_rod_diameter = 0.016;
+  double tie_rod_modulus = 210e9;   ///< Pa, structural steel (EN 1993-1-1 3.2.6)
+  double tie_rod_anchor_y = -0.05;  ///< m, anchor height below A (the sill's underside)
+  /// Also hold the top of the right column (the second tie-rod of a reversed cyclic test,
+  /// where pushing to the left lifts the right column), with the same `tie_rod` model.
+  bool tie_rod_right = false;
   // ----- loading
+  /// Where the load and the tie-rod act: false (default) = the beam's end particle at the
+  /// top-left corner (the rig loads and holds the wall's top beam); true = the top particle of
+  /// the left column (the corner's other particle; the load then bends the column top into
+  /// its nails: docs/shear_wall.md gives the sensitivity).
+  bool load_at_column_top = false;
   double rod_stiffness = 1.0e8;  ///< N/m, loading rod: stiff against the wall (~1e6 N/m), assumption
   double rod_length = 1.0;       ///< m, loading point to A (rest length; immaterial quasi-statically)
   double rod_point_mass = 1.0;   ///< kg, mass of the loading point (prescribed: immaterial)
-  double rate = 0.010;           ///< m/s, drive speed (METHOD.md: 10 mm/s)
-  double max_displacement = 0.200;  ///< m, drive of the loading point (METHOD.md: 200 mm)
+  double rate = 0.010;           ///< m/s, drive speed (the paper: 200 mm in 2e6 steps of 1e-5 s)
+  double max_displacement = 0.200;  ///< m, drive of the loading point (the paper: 200 mm)
   // ----- integration
-  double dt = 1e-5;        ///< s (METHOD.md); 0.9 stable_dt() is used if that is smaller
+  double dt = 1e-5;        ///< s (the paper); 0.9 stable_dt() is used if that is smaller
   double damping_h = 0.01; ///< -, particle viscous damping factor (see the file comment)
   double record_interval = 1e-4;  ///< m of drive between curve samples (0.1 mm)
-  // ----- cyclic and dynamic runs (additions; the defaults keep the monotonic test above)
+  // ----- cyclic and dynamic runs (the defaults keep the monotonic test above)
   /// m, displacement history of the loading point as a function of time [s] (e.g.
   /// loading::cyclic_history::function()); empty: the monotonic drive rate * t. With a history
   /// the run lasts `duration` s and a curve sample is taken every record_interval / rate s.
   std::function<double(double)> drive;
   double duration = 0;          ///< s, run length with a drive history or without the rod
-  /// Also block the upward movement of the top particle of the right column (the second
-  /// tie-rod of a reversed cyclic test, where pushing to the left lifts the right column).
-  bool tie_rod_right = false;
   /// false: no loading rod and no loading point (ground-motion runs); load and drive read 0,
   /// the run lasts `duration` s, a sample every record_interval / rate s.
   bool loading_rod = true;
@@ -150,10 +226,16 @@ struct shear_wall_sample {
   std::uint64_t step = 0;
   double time = 0;          ///< s
   double displacement = 0;  ///< m, x displacement of node A
-  double angle = 0;         ///< rad, displacement / height
+  double angle = 0;         ///< rad, apparent shear angle gamma = displacement / height
   double load = 0;          ///< N, loading rod tension
   double drive = 0;         ///< m, loading point displacement
   double drag = 0;          ///< N, sum of particle damping forces C_i v_x,i (free particles)
+  double left_foot_v = 0;   ///< m, vertical displacement of the left column's foot (up > 0)
+  double right_foot_v = 0;  ///< m, vertical displacement of the right column's foot
+  double rocking = 0;       ///< rad, theta = (left_foot_v - right_foot_v) / width
+  double actual_angle = 0;  ///< rad, actual shear deformation angle gamma0 = angle - rocking
+  double tie_rod_left = 0;  ///< N, tension of the tie-rod on A (rod model; 0 for the roller)
+  double tie_rod_right = 0; ///< N, tension of the tie-rod on the right column's top
 };
 
 /// One failure (a nail spring or a frame joint removed).
@@ -162,22 +244,39 @@ struct shear_wall_failure {
   std::uint64_t step = 0;
   double time = 0;          ///< s
   double displacement = 0;  ///< m, A's displacement at that step
+  double actual_angle = 0;  ///< rad, the actual shear deformation angle at that step
   double load = 0;          ///< N, rod tension at that step
   bool is_nail = true;      ///< false: frame joint
   std::size_t id = 0;       ///< index into shear_wall::nails() or shear_wall::joints()
   double x = 0, y = 0;      ///< m, position (nail point or joint point)
   double deformation = 0;   ///< m, slip or elongation that broke it
+  /// The frame member a nail goes into ("sill", "beam", "left column", "right column"), or
+  /// the joint's name ("bottom-left", ...).
+  std::string member;
   [[nodiscard]] const char* kind() const { return is_nail ? "nail" : "joint"; }
 };
+
+/// The members in the order add_nails receives them (build::nail::member indexes this).
+inline const char* wall_member_name(std::size_t member) {
+  static constexpr const char* names[] = {"sill", "beam", "left column", "right column"};
+  return member < 4 ? names[member] : "?";
+}
 
 /// A frame joint of the wall: which column end, where.
 struct shear_wall_joint {
   edem::frame_joint springs;  ///< axial and shear spring indices
+  std::size_t bearing = 0;    ///< index of the column end's bearing spring
   index_t frame_node;         ///< sill or beam particle
   index_t column_node;        ///< column end particle
   double x = 0, y = 0;        ///< m
   const char* name = "";      ///< "bottom-left", ...
 };
+
+/// Default nail parameters: CN50 (Table 1) with params.nail_d3 for the laws on the trilinear
+/// envelope; none for other laws (give yours to the constructor).
+template <class NailLaw>
+inline constexpr bool has_default_nail_params =
+    std::is_same_v<typename NailLaw::template params<double>, trilinear::params<double>>;
 
 struct shear_wall_result;
 
@@ -186,29 +285,49 @@ struct shear_wall_result;
 /// unloading retraces it, so a cyclic run dissipates no nail energy before fracture);
 /// basic_shear_wall<trilinear_with<slip_pinching>> has the pinched slip hysteresis of
 /// laws/hysteresis.hpp on the same CN50 envelope, for reversed cyclic and earthquake runs.
+/// Any law of the Law concept works with its own parameters: basic_shear_wall<my_law>(p,
+/// my_law::params<double>{...}).
 template <class NailLaw = trilinear>
 class basic_shear_wall {
  public:
   using S = double;
   using nail_law = NailLaw;
+  using nail_params = typename NailLaw::template params<S>;
   using normal = spring<axial, linear>;
   using rotational = spring<angular, linear>;
   using nail_spring = spring<slip, NailLaw>;
-  using joint_axial = spring<axial_component, pentalinear>;
+  using joint_axial = spring<axial_component, tension_only<trilinear>>;
   using joint_shear = spring<shear_component, breakable<linear>>;
+  using bearing_spring = spring<axial_component, bearing>;
+  using tie_rod_spring = spring<axial, tension_only<linear>>;
   using model_type = edem::model<S, 2, particle_viscous, central_difference, normal, rotational,
-                                 nail_spring, joint_axial, joint_shear>;
+                                 nail_spring, joint_axial, joint_shear, bearing_spring,
+                                 tie_rod_spring>;
   using joints_type = edem::frame_joints<model_type, joint_axial, joint_shear>;
   using v2 = vec<S, 2>;
 
+  /// The wall with the default nail parameters (CN50, D3 = params.nail_d3).
   explicit basic_shear_wall(const shear_wall_params& p)
-      : m_p(p), m_model(p.dt, {p.damping_h}), m_linker(m_model) {
+      : basic_shear_wall(p, default_nail_params(p)) {}
+  /// The wall with the nail law's own parameters.
+  basic_shear_wall(const shear_wall_params& p, const nail_params& nail)
+      : m_p(p), m_nail(nail), m_model(p.dt, {p.damping_h}), m_linker(m_model) {
     build();
   }
   basic_shear_wall(const basic_shear_wall&) = delete;
   basic_shear_wall& operator=(const basic_shear_wall&) = delete;
 
+  /// CN50 (Table 1) with D3 = p.nail_d3; a law on another envelope has no default.
+  static nail_params default_nail_params(const shear_wall_params& p) {
+    static_assert(has_default_nail_params<NailLaw>,
+                  "edem::specimens::basic_shear_wall<NailLaw>: this nail law's parameters have "
+                  "no default (only the trilinear envelope laws default to CN50); pass them: "
+                  "basic_shear_wall<NailLaw>(params, NailLaw::params<double>{...})");
+    return edem::paper::cn50<S>(p.nail_d3);
+  }
+
   [[nodiscard]] const shear_wall_params& params() const { return m_p; }
+  [[nodiscard]] const nail_params& nail_parameters() const { return m_nail; }
   [[nodiscard]] model_type& model() { return m_model; }
   [[nodiscard]] const model_type& model() const { return m_model; }
   [[nodiscard]] const std::vector<build::nail<S>>& nails() const { return m_nails; }
@@ -219,11 +338,22 @@ class basic_shear_wall {
   [[nodiscard]] const build::frame_member<S>& sill() const { return m_sill; }
   [[nodiscard]] const build::frame_member<S>& beam() const { return m_beam; }
   [[nodiscard]] index_t node_a() const { return m_a; }
-  /// Top particle of the right column.
-  [[nodiscard]] index_t node_b() const { return m_right.last(); }
+  /// The loaded corner's particle on the right (the second tie-rod's).
+  [[nodiscard]] index_t node_b() const { return m_b; }
+  /// N/m, E A / L of a tie-rod (rod model), L from its anchor to A.
+  [[nodiscard]] S tie_rod_stiffness() const {
+    const S d = m_p.tie_rod_diameter;
+    return m_p.tie_rod_modulus * (pi_v<S> * d * d / S(4)) / (m_p.height - m_p.tie_rod_anchor_y);
+  }
   [[nodiscard]] bool has_loading_rod() const { return m_p.loading_rod; }
   [[nodiscard]] index_t loading_point() const { return m_load_point; }
   [[nodiscard]] std::size_t loading_spring() const { return m_rod; }
+  /// The bearing parameters of the column ends (the same at all four).
+  [[nodiscard]] const bearing::params<S>& bearing_parameters() const { return m_bearing; }
+  /// Tie-rod springs (rod model) on A and on the right column's top; npos where there is none.
+  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+  [[nodiscard]] std::size_t tie_rod_left() const { return m_tie_left; }
+  [[nodiscard]] std::size_t tie_rod_right() const { return m_tie_right; }
   /// s, the step used (params.dt, or 0.9 stable_dt() if that is smaller).
   [[nodiscard]] S dt() const { return m_model.dt(); }
   /// s, the Gershgorin stable limit of the built model.
@@ -244,18 +374,29 @@ class basic_shear_wall {
     return static_cast<std::size_t>(m_model.particles().size());
   }
 
-  /// The current sample (A's displacement, load, drag).
+  /// The current sample (A's displacement, load, drag, feet, rocking, tie-rods).
   [[nodiscard]] shear_wall_sample sample() const {
     shear_wall_sample s;
     const auto& pt = m_model.particles();
+    const auto moved = [&](index_t i, int k) {
+      const std::size_t r = pt.offset(i) + static_cast<std::size_t>(k);
+      return pt.x[r] - pt.x0[r];
+    };
     s.step = m_model.step_count();
     s.time = m_model.time();
-    s.displacement = pt.position(m_a)[0] - pt.x0[pt.offset(m_a)];
+    s.displacement = moved(m_a, 0);
     s.angle = s.displacement / m_p.height;
+    s.left_foot_v = moved(m_left.first(), 1);
+    s.right_foot_v = moved(m_right.first(), 1);
+    s.rocking = (s.left_foot_v - s.right_foot_v) / m_p.width;
+    s.actual_angle = s.angle - s.rocking;
     if (m_p.loading_rod) {
       s.load = m_model.template springs<normal>().force[m_rod];
-      s.drive = pt.position(m_load_point)[0] - pt.x0[pt.offset(m_load_point)];
+      s.drive = moved(m_load_point, 0);
     }
+    const auto& rods = m_model.template springs<tie_rod_spring>();
+    if (m_tie_left != npos) s.tie_rod_left = rods.force[m_tie_left];
+    if (m_tie_right != npos) s.tie_rod_right = rods.force[m_tie_right];
     double drag = 0;
     for (index_t i = 0; i < pt.size(); ++i) {
       if (i == m_load_point) continue;
@@ -303,6 +444,7 @@ class basic_shear_wall {
       f.id = m_nail_of_spring.at(e.spring);
       f.x = m_nails[f.id].position[0];
       f.y = m_nails[f.id].position[1];
+      f.member = wall_member_name(m_nails[f.id].member);
     } else if (e.store == model_type::template store_index<joint_axial> ||
                e.store == model_type::template store_index<joint_shear>) {
       f.is_nail = false;
@@ -319,14 +461,16 @@ class basic_shear_wall {
       m_joint_failed[f.id] = true;
       f.x = m_joints[f.id].x;
       f.y = m_joints[f.id].y;
+      f.member = m_joints[f.id].name;
     } else {
-      return;  // frame members and the rod do not break
+      return;  // frame members, bearings and rods do not break
     }
     const auto s = sample();
     f.order = static_cast<int>(m_failures.size()) + 1;
     f.step = e.step;
     f.time = e.time;
     f.displacement = s.displacement;
+    f.actual_angle = s.actual_angle;
     f.load = s.load;
     f.deformation = e.deformation;
     m_failures.push_back(f);
@@ -343,10 +487,16 @@ class basic_shear_wall {
     require_positive("shear wall record_interval [m]", p.record_interval);
     require_positive("shear wall rod stiffness [N/m]", p.rod_stiffness);
     require_positive("shear wall rod length [m]", p.rod_length);
+    require_positive("shear wall tie-rod diameter [m]", p.tie_rod_diameter);
+    require_positive("shear wall tie-rod modulus [Pa]", p.tie_rod_modulus);
+    edem::detail::require(edem::detail::is_finite(p.tie_rod_anchor_y) && p.tie_rod_anchor_y < 0,
+                          "shear wall tie-rod anchor height [m]", p.tie_rod_anchor_y,
+                          "a finite value below the sill's centre-line (< 0)");
     edem::detail::require_non_negative("shear wall top mass [kg]", p.top_mass);
     if (p.drive || !p.loading_rod)
       require_positive("shear wall duration [s] (needed with a drive history or without the rod)",
                        p.duration);
+    NailLaw::validate(m_nail);
     const v2 lo(0, 0), hi(p.width, p.height);
     const v2 br(p.width, 0), tl(0, p.height);
     m_nail_points = build::perimeter_nail_positions<S>(lo, hi, p.nail_spacing);
@@ -379,21 +529,38 @@ class basic_shear_wall {
     ps.through = m_nail_points;
     m_panel = build::add_panel<normal>(m_model, ps);
 
-    m_nails = build::add_nails<nail_spring>(m_model, m_nail_points, edem::paper::cn50<S>(p.nail_d3),
-                                            m_panel, m_sill, m_beam, m_left, m_right);
+    m_nails = build::add_nails<nail_spring>(m_model, m_nail_points, m_nail, m_panel, m_sill,
+                                            m_beam, m_left, m_right);
     m_nail_of_spring.assign(m_model.template springs<nail_spring>().size(), 0);
     for (std::size_t k = 0; k < m_nails.size(); ++k) m_nail_of_spring[m_nails[k].spring] = k;
 
-    // C120 clamps: i = sill/beam node, j = column end; axis from i towards the column
-    const auto clamp = edem::paper::c120<S>(p.embedment_extend ? continuation::extend
-                                                              : continuation::hold);
+    // column ends: the clamp (tension, shear) and the bearing (compression), i = sill/beam
+    // node, j = column end, axis from i towards the column
+    if (p.bearing == wall_bearing::embedment) {
+      edem::timber::end_bearing_spec b;
+      b.width = p.member_width;
+      b.length = p.member_depth;
+      b.depth = p.member_depth;  // sill and beam are the frame's members: same section
+      b.e90 = p.bearing_e90;
+      b.fc90 = p.bearing_fc90;
+      b.kc90 = p.bearing_kc90;
+      b.continuing_sides = 1;  // a column stands at the end of the sill (under the beam's end)
+      b.post_yield_ratio = p.bearing_post_yield_ratio;
+      m_bearing = edem::timber::end_bearing(b);
+    } else {
+      m_bearing = edem::paper::compression_side(edem::paper::c120<S>(
+          p.embedment_extend ? continuation::extend : continuation::hold));
+    }
     auto joint = [&](const build::frame_member<S>& frame, const v2& at, index_t column_node,
                      const v2& axis, const char* name) {
       const index_t fn = frame.node_at(at);
       edem::detail::require(fn != build::no_node, "shear wall joint point [m]", at,
                             "a particle of the sill / beam");
       shear_wall_joint j;
-      j.springs = m_linker.add(fn, column_node, axis, clamp, {p.joint_shear_stiffness});
+      j.springs = m_linker.add(fn, column_node, axis, p.clamp, {p.joint_shear_stiffness});
+      const v2 s0 = m_model.particles().position(column_node) - m_model.particles().position(fn);
+      j.bearing = m_model.template add<bearing_spring>({fn, column_node}, m_bearing,
+                                                       local_axes::axial<S, 2>(axis, s0));
       j.frame_node = fn;
       j.column_node = column_node;
       j.x = at[0];
@@ -409,9 +576,10 @@ class basic_shear_wall {
 
     for (const index_t i : m_sill.nodes) m_model.fix(i);
 
-    m_a = m_left.last();
-    m_model.add_roller(m_a, 1, p.height, roller_side::below_max);
-    if (p.tie_rod_right) m_model.add_roller(m_right.last(), 1, p.height, roller_side::below_max);
+    m_a = p.load_at_column_top ? m_left.last() : m_beam.first();
+    m_b = p.load_at_column_top ? m_right.last() : m_beam.last();
+    m_tie_left = hold_down(m_a);
+    if (p.tie_rod_right) m_tie_right = hold_down(m_b);
     if (p.loading_rod) {
       m_load_point = m_model.add_particle(v2(p.rod_length, p.height), p.rod_point_mass);
       m_rod = m_model.template add<normal>({m_a, m_load_point}, {p.rod_stiffness});
@@ -440,7 +608,21 @@ class basic_shear_wall {
     }
   }
 
+  /// The tie-rod on column top `top`: a roller at its height, or a tension-only rod from a
+  /// fixed anchor straight below it (returns the rod's spring index, npos for the roller).
+  std::size_t hold_down(index_t top) {
+    const v2 at = m_model.particles().position(top);
+    if (m_p.tie_rod == wall_tie_rod::roller) {
+      m_model.add_roller(top, 1, at[1], roller_side::below_max);
+      return npos;
+    }
+    const index_t anchor = m_model.add_particle(v2(at[0], m_p.tie_rod_anchor_y), 1.0);
+    m_model.fix(anchor);
+    return m_model.template add<tie_rod_spring>({anchor, top}, {tie_rod_stiffness()});
+  }
+
   shear_wall_params m_p;
+  nail_params m_nail;
   model_type m_model;
   joints_type m_linker;
   std::vector<vec<S, 2>> m_nail_points;
@@ -451,9 +633,13 @@ class basic_shear_wall {
   std::vector<shear_wall_joint> m_joints;
   std::vector<bool> m_joint_failed;
   std::vector<shear_wall_failure> m_failures;
+  bearing::params<S> m_bearing{};
   index_t m_a = build::no_node;
+  index_t m_b = build::no_node;
   index_t m_load_point = build::no_node;
   std::size_t m_rod = 0;
+  std::size_t m_tie_left = npos;
+  std::size_t m_tie_right = npos;
   S m_stable_dt = 0;
   bool m_dt_reduced = false;
 };
@@ -465,7 +651,9 @@ using shear_wall = basic_shear_wall<trilinear>;
 struct shear_wall_result {
   std::vector<double> time;          ///< s
   std::vector<double> displacement;  ///< m, A
-  std::vector<double> angle;         ///< rad
+  std::vector<double> angle;         ///< rad, apparent shear angle
+  std::vector<double> actual_angle;  ///< rad, actual shear deformation angle (rocking removed)
+  std::vector<double> rocking;       ///< rad, theta
   std::vector<double> load;          ///< N
   std::vector<double> drag;          ///< N, particle damping drag
   std::vector<shear_wall_failure> failures;
@@ -478,35 +666,49 @@ struct shear_wall_result {
   std::size_t nails = 0;
 };
 
-/// Characteristic values (METHOD.md section 7) of a recorded curve: the positive monotonic
-/// envelope of (A's displacement, load), evaluated with the wall's height and length.
-/// Throws what edem::evaluate_wall throws.
-inline characteristic_values evaluate(const shear_wall_result& r, const shear_wall_params& p) {
-  const curve c = monotonic_envelope(r.displacement, r.load);
+/// Characteristic values (docs/method.md section 7) of a load vs shear angle record [rad, N]:
+/// its positive monotonic envelope, evaluated with the wall's height and length (the
+/// displacement-type fields are then angle x height). Throws what edem::evaluate_wall throws.
+inline characteristic_values evaluate_on_angle(std::span<const double> angle,
+                                               std::span<const double> load,
+                                               const shear_wall_params& p) {
+  std::vector<double> d(angle.size());
+  for (std::size_t k = 0; k < angle.size(); ++k) d[k] = angle[k] * p.height;
+  const curve c = monotonic_envelope(d, load);
   wall_evaluation_options o;
   o.height = p.height;
   o.length = p.width;
   return evaluate_wall(c.displacement, c.load, o);
 }
 
-/// Builds the wall, drives it to params.max_displacement and records the curve and the
-/// failure sequence. `on_sample` / `on_failure` (optional) see every sample / failure as it
-/// happens (progress, incremental output).
-inline shear_wall_result run_shear_wall(
-    const shear_wall_params& p,
-    const std::function<void(const shear_wall&, const shear_wall_sample&)>& on_sample = {},
-    const std::function<void(const shear_wall&, const shear_wall_failure&)>& on_failure = {}) {
-  shear_wall wall(p);
+/// Characteristic values of a recorded curve on the actual (default, the paper's) or the
+/// apparent shear angle.
+inline characteristic_values evaluate(const shear_wall_result& r, const shear_wall_params& p,
+                                      shear_angle on = shear_angle::actual) {
+  return evaluate_on_angle(on == shear_angle::actual ? r.actual_angle : r.angle, r.load, p);
+}
+
+/// Builds the wall with the nail law `NailLaw` (its parameters given, or the default CN50),
+/// drives it to params.max_displacement and records the curve and the failure sequence.
+/// `on_sample` / `on_failure` (optional) see every sample / failure as it happens.
+template <class NailLaw = trilinear>
+shear_wall_result run_shear_wall(
+    const shear_wall_params& p, const typename NailLaw::template params<double>& nail,
+    const std::function<void(const basic_shear_wall<NailLaw>&, const shear_wall_sample&)>& on_sample = {},
+    const std::function<void(const basic_shear_wall<NailLaw>&, const shear_wall_failure&)>& on_failure = {}) {
+  basic_shear_wall<NailLaw> wall(p, nail);
   shear_wall_result r;
   r.dt = wall.dt();
   r.stable_dt = wall.stable_dt();
   r.dt_reduced = wall.dt_reduced();
   r.particles = wall.particle_count();
   r.nails = wall.nails().size();
-  auto record = [&](const shear_wall& w, const shear_wall_sample& s) {
+  auto record = [&](const basic_shear_wall<NailLaw>& w, const shear_wall_sample& s) {
     r.time.push_back(s.time);
     r.displacement.push_back(s.displacement);
     r.angle.push_back(s.angle);
+    r.actual_angle.push_back(s.actual_angle);
+    r.rocking.push_back(s.rocking);
     r.load.push_back(s.load);
     r.drag.push_back(s.drag);
     using std::abs;
@@ -518,9 +720,13 @@ inline shear_wall_result run_shear_wall(
   return r;
 }
 
-}  // namespace edem::specimens
-
-namespace edem::specimens {
+/// The paper's wall (CN50 nails, D3 = params.nail_d3).
+inline shear_wall_result run_shear_wall(
+    const shear_wall_params& p,
+    const std::function<void(const shear_wall&, const shear_wall_sample&)>& on_sample = {},
+    const std::function<void(const shear_wall&, const shear_wall_failure&)>& on_failure = {}) {
+  return run_shear_wall<trilinear>(p, shear_wall::default_nail_params(p), on_sample, on_failure);
+}
 
 /// The same with the run length given explicitly: drive to `max_displacement` [m] (a reduced
 /// run for tests, or a longer one), the other parameters from `p`.

@@ -1,0 +1,45 @@
+# SPDX-License-Identifier: MIT
+# Failure-order regression on the default wall (the demo's run), run as
+#   cmake -DFAILURES=<results/shear_wall/failures.csv> -P check_failure_order.cmake
+# The paper's sequence (docs/shear_wall.md, "Failure sequence"): the first failure is the nail
+# at the lower right-hand corner of the panel; it spreads to the adjacent nails up the right
+# column. Checked: failure 1 is the nail at (0.9, 0) m, and at least five of failures 2-9 are
+# nails on the right column.
+if(NOT FAILURES OR NOT EXISTS "${FAILURES}")
+  message(FATAL_ERROR "check_failure_order: no failures file '${FAILURES}' (run the demo first)")
+endif()
+file(STRINGS "${FAILURES}" lines)
+list(LENGTH lines n)
+if(n LESS 10)
+  message(FATAL_ERROR "check_failure_order: ${FAILURES} lists ${n} lines: expected a header and at least 9 failures")
+endif()
+list(GET lines 0 header)
+if(NOT header STREQUAL "order,time_s,displacement_mm,kind,id,member,x_m,y_m")
+  message(FATAL_ERROR "check_failure_order: unexpected header '${header}'")
+endif()
+list(GET lines 1 first)
+string(REPLACE "," ";" first "${first}")
+list(GET first 3 kind)
+list(GET first 6 x)
+list(GET first 7 y)
+if(NOT kind STREQUAL "nail" OR NOT x MATCHES "^0\\.9(0*)?[0-9]*$" OR NOT (y EQUAL 0))
+  message(FATAL_ERROR "check_failure_order: the first failure is ${kind} at (${x}, ${y}) m: expected the nail at the lower right corner (0.9, 0)")
+endif()
+# x = 0.9 within 1e-6: the number as printed (%.17g) starts with 0.90000000000000
+if(NOT x MATCHES "^0\\.9000000")
+  message(FATAL_ERROR "check_failure_order: first failure at x = ${x}: expected 0.9")
+endif()
+set(right 0)
+foreach(k RANGE 2 9)
+  list(GET lines ${k} line)
+  string(REPLACE "," ";" f "${line}")
+  list(GET f 3 kind)
+  list(GET f 5 member)
+  if(kind STREQUAL "nail" AND member STREQUAL "right column")
+    math(EXPR right "${right} + 1")
+  endif()
+endforeach()
+if(right LESS 5)
+  message(FATAL_ERROR "check_failure_order: ${right} of failures 2-9 are right-column nails: expected at least 5")
+endif()
+message(STATUS "failure order: first at the lower right corner, ${right} of the next 8 on the right column")
