@@ -17,8 +17,8 @@
 // shows the first nail failures (at 0.8 g the default wall peaks at 1/30 rad and nothing
 // fails; at 1.2 g a sill-corner nail fails at 3.2 s and the peak drift is 1/17 rad).
 //
-// Model (specimens/shear_wall.hpp): the loading rod is removed, tie-rods (hold-downs) on
-// both columns, the CN50 nails with the pinched slip hysteresis (trilinear_with<
+// Model (specimens/shear_wall.hpp): the loading rod is removed, tie-rods (hold-downs) at
+// both top corners, the CN50 nails with the pinched slip hysteresis (trilinear_with<
 // slip_pinching>) since the wall is loaded both ways, and a storey mass `--top-mass-kg`
 // (default 2000 kg) spread evenly over the beam particles. 2000 kg is an assumption for the
 // demo: the seismic mass tributary to one 0.9 m wall segment of a light timber storey
@@ -26,13 +26,14 @@
 // is applied; no gravity load (no P-delta: the 2-D wall model carries none). Particle
 // viscous damping acts on the relative velocity (relative coordinates).
 //
-// Damping: the default h = 0.0003, not the quasi-static tests' 0.01. particle_viscous takes
+// Damping: the default h = 0.00036, not the quasi-static tests' 0.01. particle_viscous takes
 // each particle's k as the sum of its (large, local) spring stiffnesses, so the damping ratio
 // of the wall's sway mode is some hundred times h: measured from the free vibration after a
-// one-cycle sine pulse (0.1 g, sway amplitude ~1/275 rad, period 0.46 s with 2000 kg), the
-// logarithmic decrement gives 5.1 % of critical at h = 0.0003, 2.3 % at h = 0.0001, and the
-// mode is over-damped (no oscillation) at h = 0.01. 5 % is the usual design value; the
-// nails' hysteresis adds to it at larger amplitudes.
+// one-cycle sine pulse (0.1 g over 0.3 s, sway amplitude ~1/290 rad, period 0.41 s with
+// 2000 kg), the logarithmic decrement over five cycles gives 4.9 % of critical at
+// h = 0.00036, 4.2 % at h = 0.0003, 1.7 % at h = 0.0001, and the mode is over-damped (no
+// oscillation) at h = 0.01. 5 % is the usual design value; the nails' hysteresis adds to it
+// at larger amplitudes.
 //
 // Collapse criterion (documented choice): the wall is reported collapsed when its peak top
 // drift angle |drift| / height reaches 1 / `--collapse-angle-inv` (default 1/10 rad, a
@@ -44,9 +45,9 @@
 // zero acceleration, default 5 s, so the wall settles).
 //
 // Writes to --out DIR (default results/wall_earthquake/):
-//   drift.csv      time_s, ground_accel_m_per_s2, drift_mm, drift_angle_rad (A = top of the
-//                  left column, relative to the ground)
-//   failures.csv   order, time_s, drift_mm, kind, id, x_m, y_m
+//   drift.csv      time_s, ground_accel_m_per_s2, drift_mm, drift_angle_rad (A = the top
+//                  beam's left end, relative to the ground)
+//   failures.csv   order, time_s, drift_mm, kind, id, member, x_m, y_m
 //   summary.json   peak drift, residual drift, time of first failure, collapsed, criterion,
 //                  record, run data
 //   drift.svg      drift angle and (scaled) ground acceleration against time
@@ -165,7 +166,7 @@ int run(int argc, char** argv) {
   double pga_g = 1.2, quiet = 5.0, collapse_inv = 10.0, sample_ms = 5.0;
   double top_mass = 2000.0, d3_mm = p.nail_d3 * 1e3, noise_s = 20.0;
   double cell_mm = p.cell * 1e3, spacing_mm = p.member_spacing * 1e3, nail_mm = p.nail_spacing * 1e3;
-  p.damping_h = 0.0003;  // ~5 % of critical in the sway mode (see the file comment)
+  p.damping_h = 0.00036;  // ~5 % of critical in the sway mode (see the file comment)
   int vtk_every = 100000, seed = 1, checkpoint_every = 0;
   edem::detail::cli cli("wall_earthquake",
                         "Shear wall with a storey mass under a ground-motion record (relative\n"
