@@ -62,7 +62,7 @@
 /// speed. The default h = 0.01 is a round value, not fitted to any result: small enough that
 /// the drag stays a few per cent of the load, large enough that the response stays
 /// quasi-static. For ground motion h = 0.01 over-damps the sway mode; examples/
-/// wall_earthquake.cpp uses h = 0.0003 (about 5 % of critical, measured).
+/// wall_earthquake.cpp uses h = 0.00036 (4.9 % of critical, measured).
 ///
 /// **Cyclic and dynamic runs.** `drive` replaces the constant-rate drive by any displacement
 /// history of the loading point (loading/protocol.hpp), `tie_rod_right` adds the second
