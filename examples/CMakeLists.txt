@@ -42,3 +42,33 @@ foreach(example IN ITEMS shear_wall cyclic_wall wall_earthquake)
     set_tests_properties(demo.resume.${example} PROPERTIES LABELS demo)
   endif()
 endforeach()
+
+# tools/plot_results.py on the demo's and the resume checks' outputs (the figures users draw).
+# Needs a Python with matplotlib and pandas (Debian's python3-matplotlib python3-pandas are
+# for /usr/bin/python3, which is looked at first).
+find_program(EDEM_PLOT_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT EDEM_PLOT_PYTHON)
+  find_program(EDEM_PLOT_PYTHON NAMES python3)
+endif()
+set(_edem_have_plots OFF)
+if(EDEM_PLOT_PYTHON)
+  execute_process(COMMAND ${EDEM_PLOT_PYTHON} -c "import matplotlib, pandas"
+                  RESULT_VARIABLE _edem_plot_rc OUTPUT_QUIET ERROR_QUIET)
+  if(_edem_plot_rc EQUAL 0)
+    set(_edem_have_plots ON)
+  endif()
+endif()
+if(_edem_have_plots AND TARGET shear_wall AND TARGET cyclic_wall AND TARGET wall_earthquake)
+  set(_r ${PROJECT_BINARY_DIR}/results)
+  add_test(NAME demo.plots
+    COMMAND ${CMAKE_COMMAND} -DPYTHON=${EDEM_PLOT_PYTHON}
+            -DSCRIPT=${PROJECT_SOURCE_DIR}/tools/plot_results.py
+            "-DCASES=${_r}/shear_wall=load_angle,failure_map;${_r}/resume_check/cyclic_wall/A=hysteresis,cycle_energy,failure_map;${_r}/resume_check/wall_earthquake/A=drift,failure_map"
+            -P ${PROJECT_SOURCE_DIR}/tests/robustness/plot_smoke.cmake)
+  set_tests_properties(demo.plots PROPERTIES LABELS demo
+    FIXTURES_REQUIRED "demo_wall;resume_cyclic_wall;resume_wall_earthquake")
+  set_tests_properties(demo.resume.cyclic_wall PROPERTIES FIXTURES_SETUP resume_cyclic_wall)
+  set_tests_properties(demo.resume.wall_earthquake PROPERTIES FIXTURES_SETUP resume_wall_earthquake)
+else()
+  message(STATUS "demo.plots not registered: no python3 with matplotlib and pandas (Debian: python3-matplotlib python3-pandas)")
+endif()

@@ -271,6 +271,15 @@ int run(int argc, char** argv) {
         .set("P0_from", std::string(edem::to_string(c.P0_from)))
         .set("wall_ratio", c.wall_ratio)
         .set("cut_at_ultimate_angle", c.cut_at_ultimate_angle);
+    // the construction of docs/method.md section 7.2, for plots (tools/plot_results.py)
+    edem::io::json_object k;
+    k.set("d_01_mm", c.d_01 * 1e3).set("P_01_kN", 0.1 * c.Pmax * 1e-3)
+        .set("d_04_mm", c.d_04 * 1e3).set("P_04_kN", 0.4 * c.Pmax * 1e-3)
+        .set("d_09_mm", c.d_09 * 1e3).set("P_09_kN", 0.9 * c.Pmax * 1e-3)
+        .set("slope_I_kN_per_mm", c.slope_I * 1e-6).set("slope_II_kN_per_mm", c.slope_II * 1e-6)
+        .set("intercept_III_kN", c.intercept_III * 1e-3).set("d_tangent_mm", c.d_tangent * 1e3)
+        .set("d_I_III_mm", c.d_I_III * 1e3);
+    o.set("construction", k);
   };
   using edem::specimens::shear_angle;
   const auto evaluate = [&](shear_angle on, std::string& error) -> std::optional<edem::characteristic_values> {

@@ -143,4 +143,5 @@ list(APPEND files summary.json)
 list(LENGTH files nfiles)
 message(STATUS "${EXAMPLE} resume check passed: resumed at step ${resume_step} after "
                "${failures_before} of ${failures_total} failures; ${nfiles} files identical")
-file(REMOVE_RECURSE "${OUT}")
+# A's files stay: demo.plots draws them (examples/CMakeLists.txt)
+file(REMOVE_RECURSE "${OUT}/B")
