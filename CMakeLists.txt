@@ -27,6 +27,7 @@ option(EDEM_NATIVE "Build the benchmarks with -march=native (not portable)" OFF)
 option(EDEM_WARNINGS_AS_ERRORS "Add -Werror to edem's own tests, examples and benchmarks" ON)
 option(EDEM_BUILD_FUZZERS "Build edem's libFuzzer targets (clang only; see fuzz/)" OFF)
 option(EDEM_SOAK "Register the long soak run (minutes) as a ctest test labelled soak" OFF)
+option(EDEM_USE_MPI "Build examples/wall_ida with MPI (ensemble/mpi.hpp) when MPI is found" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)

@@ -11,6 +11,20 @@ foreach(src IN LISTS edem_example_sources)
   edem_target_speed(${stem})
 endforeach()
 
+# wall_ida runs its cases on std::threads, and over MPI ranks when MPI is found (Debian:
+# libopenmpi-dev openmpi-bin); without MPI it is the same program without mpirun support.
+if(TARGET wall_ida)
+  find_package(Threads REQUIRED)
+  target_link_libraries(wall_ida PRIVATE Threads::Threads)
+  if(EDEM_USE_MPI)
+    find_package(MPI COMPONENTS CXX)
+  endif()
+  if(MPI_CXX_FOUND)
+    target_link_libraries(wall_ida PRIVATE MPI::MPI_CXX)
+    target_compile_definitions(wall_ida PRIVATE EDEM_EXAMPLE_WITH_MPI=1)
+  endif()
+endif()
+
 # `demo`: the showcase the README's demo preset runs; the shear wall once it exists.
 if(TARGET shear_wall)
   add_test(NAME demo COMMAND shear_wall --out "${PROJECT_BINARY_DIR}/results/shear_wall")
@@ -34,3 +48,34 @@ foreach(example IN ITEMS shear_wall cyclic_wall wall_earthquake)
     set_tests_properties(demo.resume.${example} PROPERTIES LABELS demo)
   endif()
 endforeach()
+
+# ensemble.wall_ida.*: examples/wall_ida on a tiny suite gives the same rows on 1 and 2
+# threads, from job-array halves and on 2 MPI ranks, and a killed run loses only the cases in
+# flight; mpi.wall_ida: hunt-and-fill on 3 ranks (tests/ensemble/wall_ida_check.cmake). They
+# are not unit tests (they run the example several times), hence their own labels.
+if(TARGET wall_ida)
+  set(_wall_ida_mpi "")
+  if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+    set(_wall_ida_mpi -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DNP_FLAG=${MPIEXEC_NUMPROC_FLAG})
+  endif()
+  set(_wall_ida_modes determinism kill)
+  if(_wall_ida_mpi)
+    list(APPEND _wall_ida_modes mpi)
+  endif()
+  foreach(mode IN LISTS _wall_ida_modes)
+    set(name ensemble.wall_ida.${mode})
+    set(label ensemble)
+    if(mode STREQUAL "mpi")
+      set(name mpi.wall_ida)
+      set(label mpi)
+    endif()
+    add_test(NAME ${name}
+      COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DEXE=$<TARGET_FILE:wall_ida> ${_wall_ida_mpi}
+              -DOUT=${PROJECT_BINARY_DIR}/results/wall_ida_check/${mode}
+              -P ${PROJECT_SOURCE_DIR}/tests/ensemble/wall_ida_check.cmake)
+    set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT 300)
+  endforeach()
+  if(_wall_ida_mpi)
+    set_tests_properties(ensemble.wall_ida.determinism PROPERTIES LABELS "ensemble;mpi")
+  endif()
+endif()

@@ -13,7 +13,8 @@ foreach(src IN LISTS _edem_all_test_sources)
 endforeach()
 
 add_executable(edem_tests main.cpp ${edem_test_sources})
-target_link_libraries(edem_tests PRIVATE edem::edem doctest::doctest)
+find_package(Threads REQUIRED)  # the ensemble runner's std::thread workers
+target_link_libraries(edem_tests PRIVATE edem::edem doctest::doctest Threads::Threads)
 if(EDEM_HAVE_OPENMP)
   target_link_libraries(edem_tests PRIVATE OpenMP::OpenMP_CXX)
 endif()

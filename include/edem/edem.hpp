@@ -36,3 +36,5 @@
 #include "loading/synthetic.hpp"
 #include "analysis/cyclic_envelope.hpp"
 #include "analysis/response_spectrum.hpp"
+#include "analysis/fragility.hpp"
+#include "analysis/hunt_fill.hpp"

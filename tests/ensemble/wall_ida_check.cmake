@@ -1,0 +1,163 @@
+# SPDX-License-Identifier: MIT
+# Checks of examples/wall_ida on a tiny suite (a coarse wall, 2 short synthetic records, 2
+# target PGAs: the free vibration and 4 runs, a few seconds), run as
+#   cmake -DMODE=<determinism|kill|mpi> -DEXE=<wall_ida> -DOUT=<scratch dir>
+#         [-DMPIEXEC=<mpiexec> -DNP_FLAG=<-n>] -P wall_ida_check.cmake
+#
+# determinism: ida.csv (but for its run_time_s column) and fragility.json (but for the sum of
+#   the run times) are the same bytes with 1 thread, with 2 threads, from two job-array halves
+#   run into separate directories whose case files are then copied together and collected,
+#   and (with MPIEXEC) on 2 MPI ranks.
+# kill: a run killed (SIGKILL, --kill-after 2) with 2 cases finished and one in flight leaves
+#   exactly those 2 case files; the rerun does not run them again (it runs 3 cases, the 2
+#   files stay byte for byte as they were) and ends with the files of an unbroken run.
+# mpi: hunt-and-fill in rounds on 3 ranks (oversubscribed) gives the rows of 1 thread.
+if(NOT MODE OR NOT EXE OR NOT OUT)
+  message(FATAL_ERROR "usage: cmake -DMODE=<determinism|kill|mpi> -DEXE=<wall_ida> -DOUT=<dir> -P wall_ida_check.cmake")
+endif()
+set(tiny --n-records 2 --record-s 1.2 --quiet-s 0.3 --pga-grid 0.8,2.4 --fv-s 2.5
+         --nail-spacing-mm 300 --cell-mm 300 --spacing-mm 300)
+# Open MPI reads these (other MPI libraries ignore them): more ranks than cores, and root.
+set(mpi_env OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
+file(REMOVE_RECURSE "${OUT}")
+
+# run(<name> <args>...): wall_ida --out OUT/<name> <args>; fails the check unless it exits 0
+function(run name)
+  execute_process(COMMAND "${EXE}" --out "${OUT}/${name}" ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE log
+                  ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "wall_ida ${ARGN} (${name}) failed (${rc}):\n${log}\n${err}")
+  endif()
+  set(log_${name} "${log}${err}" PARENT_SCOPE)
+endfunction()
+
+function(run_mpi name np)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env ${mpi_env} "${MPIEXEC}" ${NP_FLAG} ${np} "${EXE}"
+                          --out "${OUT}/${name}" ${ARGN}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${MPIEXEC} ${NP_FLAG} ${np} wall_ida (${name}) failed (${rc}):\n${log}\n${err}")
+  endif()
+  if(NOT log MATCHES "cases finished" OR NOT err MATCHES "${np} MPI ranks")
+    message(FATAL_ERROR "${name}: rank 0 wrote no summary or did not see ${np} ranks:\n${log}\n${err}")
+  endif()
+  # dynamic load balancing: every rank ran cases (rank 0 on its second thread too)
+  math(EXPR last "${np} - 1")
+  foreach(r RANGE ${last})
+    if(NOT err MATCHES "s on rank ${r}\\)")
+      message(FATAL_ERROR "${name}: rank ${r} ran no case:\n${err}")
+    endif()
+  endforeach()
+  set(log_${name} "${log}${err}" PARENT_SCOPE)
+endfunction()
+
+# results(<var> <name>): OUT/<name>/ida.csv without its last column (run_time_s) and
+# fragility.json without the run-time line
+function(results var name)
+  file(STRINGS "${OUT}/${name}/ida.csv" lines)
+  set(text "")
+  foreach(line IN LISTS lines)
+    string(REGEX REPLACE ",[^,]*$" "" line "${line}")
+    string(APPEND text "${line}\n")
+  endforeach()
+  file(STRINGS "${OUT}/${name}/fragility.json" json)
+  list(FILTER json EXCLUDE REGEX "\"sum_of_case_run_times_s\":")
+  list(JOIN json "\n" json)
+  set(${var} "${text}${json}" PARENT_SCOPE)
+endfunction()
+
+function(expect_same ref name)
+  results(a ${ref})
+  results(b ${name})
+  if(NOT a STREQUAL b)
+    message(FATAL_ERROR "${name} differs from ${ref}:\n--- ${ref}\n${a}\n--- ${name}\n${b}")
+  endif()
+endfunction()
+
+function(case_count var dir)
+  file(GLOB files "${dir}/*.case")
+  list(LENGTH files n)
+  set(${var} ${n} PARENT_SCOPE)
+endfunction()
+
+if(MODE STREQUAL "determinism")
+  run(t1 ${tiny} --threads 1)
+  results(ref t1)
+  file(STRINGS "${OUT}/t1/ida.csv" rows)
+  list(LENGTH rows nrows)
+  if(NOT nrows EQUAL 5 OR NOT ref MATCHES "\nnoise_seed2,[0-9.e-]+,2\\.4,")  # header + 2 records x 2 PGAs
+    message(FATAL_ERROR "unexpected ida.csv:\n${ref}")
+  endif()
+  if(NOT ref MATCHES "\"first_period_s\": [0-9]")
+    message(FATAL_ERROR "no first period in fragility.json:\n${ref}")
+  endif()
+  run(t2 ${tiny} --threads 2)
+  expect_same(t1 t2)
+  # job array: cases 0..2 and 3..4 (of 5) in two directories, copied together, collected
+  run(half_a ${tiny} --threads 1 --case-range 0:3)
+  run(half_b ${tiny} --threads 1 --case-range 3:99)
+  case_count(na "${OUT}/half_a/cases")
+  case_count(nb "${OUT}/half_b/cases")
+  if(NOT na EQUAL 3 OR NOT nb EQUAL 2)
+    message(FATAL_ERROR "the halves ran ${na} and ${nb} cases, expected 3 and 2")
+  endif()
+  file(GLOB a_files "${OUT}/half_a/cases/*.case")
+  file(COPY ${a_files} DESTINATION "${OUT}/half_b/cases")
+  run(half_b ${tiny} --collect)
+  expect_same(t1 half_b)
+  if(MPIEXEC)
+    run_mpi(mpi2 2 ${tiny})
+    expect_same(t1 mpi2)
+  endif()
+  message(STATUS "wall_ida determinism passed: 1 thread, 2 threads, job-array halves${MPIEXEC} agree")
+elseif(MODE STREQUAL "kill")
+  run(whole ${tiny} --threads 2)
+  execute_process(COMMAND "${EXE}" --out "${OUT}/killed" ${tiny} --threads 2 --kill-after 2
+                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "the run with --kill-after 2 was not killed:\n${err}")
+  endif()
+  case_count(n "${OUT}/killed/cases")
+  if(NOT n EQUAL 2)
+    message(FATAL_ERROR "the killed run left ${n} case files, expected the 2 finished before the kill")
+  endif()
+  file(GLOB kept RELATIVE "${OUT}/killed/cases" "${OUT}/killed/cases/*.case")
+  foreach(f IN LISTS kept)
+    file(SHA256 "${OUT}/killed/cases/${f}" sha_${f})
+  endforeach()
+  run(killed ${tiny} --threads 2)
+  foreach(f IN LISTS kept)
+    file(SHA256 "${OUT}/killed/cases/${f}" now)
+    if(NOT now STREQUAL sha_${f})
+      message(FATAL_ERROR "${f}, finished before the kill, was written again by the rerun")
+    endif()
+    string(REPLACE ".case" "" id "${f}")
+    if(log_killed MATCHES "\\] ${id} ")
+      message(FATAL_ERROR "the rerun ran ${id} again:\n${log_killed}")
+    endif()
+  endforeach()
+  if(NOT log_killed MATCHES "\\[  3/  3\\]" OR log_killed MATCHES "/  5\\]")
+    message(FATAL_ERROR "the rerun should run the 3 cases left:\n${log_killed}")
+  endif()
+  file(GLOB tmp "${OUT}/killed/cases/*.tmp.*")
+  foreach(t IN LISTS tmp)
+    message(STATUS "left by the kill: ${t}")
+  endforeach()
+  expect_same(whole killed)
+  message(STATUS "wall_ida kill-and-rerun passed: ${n} cases kept, 3 run again, files as unbroken")
+elseif(MODE STREQUAL "mpi")
+  if(NOT MPIEXEC)
+    message(FATAL_ERROR "MODE mpi needs -DMPIEXEC=<mpiexec>")
+  endif()
+  set(hunt ${tiny} --scales hunt --hunt-runs 3 --hunt-first-g 0.8 --hunt-step-g 0.8)
+  run(hunt_t1 ${hunt} --threads 1)
+  run_mpi(hunt_mpi3 3 ${hunt})
+  expect_same(hunt_t1 hunt_mpi3)
+  if(NOT log_hunt_mpi3 MATCHES "round 3")
+    message(FATAL_ERROR "expected three rounds of hunt-and-fill:\n${log_hunt_mpi3}")
+  endif()
+  message(STATUS "wall_ida MPI check passed: hunt-and-fill on 3 ranks equals 1 thread")
+else()
+  message(FATAL_ERROR "wall_ida_check.cmake: unknown MODE '${MODE}'")
+endif()
+file(REMOVE_RECURSE "${OUT}")
