@@ -262,7 +262,7 @@ struct options {
   int n_records = 10, seed = 1;
   double record_s = 10, quiet_s = 3, collapse_inv = 10, fv_s = 2.5;
   bool hunt = false;
-  std::vector<double> pga_grid{0.5, 1.0, 1.5, 2.0, 2.5, 3.0};  // g
+  std::vector<double> pga_grid{0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0};  // g
   edem::hunt_fill_options hunt_options;  // in g
   int threads = 0;
   std::size_t first = 0, last = std::numeric_limits<std::size_t>::max();
@@ -735,18 +735,16 @@ void write_figure(const std::filesystem::path& file, const std::vector<ida_point
                   const fit_result& fit, const fit_result& trials, bool sa, double collapse) {
   const std::size_t nr = s.records().size();
   const char* im = sa ? "Sa(T1, 5 %) [g]" : "PGA [g]";
-  eio::svg_plot curves("IDA curves", "peak drift angle [rad]", im);
+  eio::svg_plot curves("IDA curves, " + std::to_string(nr) + " records (flat: collapse)", "peak drift angle [rad]", im);
   curves.set_legend(eio::legend_position::none);
-  double xmax = collapse * 1.3, ymax = 0;
+  double xmax = collapse * 1.3, ymax = 0;  // ymax: the highest intensity drawn
   for (std::size_t r = 0; r < nr; ++r) {
     std::vector<std::pair<double, double>> up;  // (im, drift) up to the first collapse
-    double cap = nan_v;
-    for (const auto& p : pts) {
-      if (p.record != r) continue;
-      const double x = sa ? p.sa : p.pga;
-      ymax = std::max(ymax, x);
-      if (p.collapsed) cap = std::isnan(cap) ? x : std::min(cap, x);
-    }
+    const ida_point* first_collapse = nullptr;
+    for (const auto& p : pts)
+      if (p.record == r && p.collapsed && (!first_collapse || (sa ? p.sa < first_collapse->sa : p.pga < first_collapse->pga)))
+        first_collapse = &p;
+    const double cap = first_collapse ? (sa ? first_collapse->sa : first_collapse->pga) : nan_v;
     for (const auto& p : pts) {
       if (p.record != r || p.collapsed) continue;
       const double x = sa ? p.sa : p.pga;
@@ -757,12 +755,14 @@ void write_figure(const std::filesystem::path& file, const std::vector<ida_point
     for (const auto& [i, d] : up) {
       x.push_back(d);
       y.push_back(i);
+      ymax = std::max(ymax, i);
     }
-    if (std::isfinite(cap)) {  // the flatline at the collapse intensity
-      x.push_back(x.back());
+    if (first_collapse) {  // the collapsed run at its (stopping) drift, then the flatline
+      x.push_back(std::min(first_collapse->peak, xmax));
       y.push_back(cap);
       x.push_back(xmax);
       y.push_back(cap);
+      ymax = std::max(ymax, cap);
     }
     curves.add_series(s.records()[r].name, x, y, {.colour = "", .line_width = 1.5, .line = true, .markers = true, .marker_radius = 2.5});
   }
@@ -772,10 +772,12 @@ void write_figure(const std::filesystem::path& file, const std::vector<ida_point
 
   eio::svg_plot frag("Collapse fragility", im, "P(collapse)");
   frag.set_y_range(0, 1);
-  if (ymax > 0) {
+  // to where the fitted curve is nearly 1 (2.5 dispersions above the median: P = 0.994)
+  const double frag_max = 1.05 * std::max(ymax, fit.fit ? fit.fit->median * std::exp(2.5 * fit.fit->dispersion) : 0.0);
+  if (frag_max > 0) {
     std::vector<double> x, yc, yt;
     for (int k = 0; k <= 200; ++k) {
-      const double v = ymax * 1.05 * k / 200.0;
+      const double v = frag_max * k / 200.0;
       x.push_back(v);
       yc.push_back(fit.fit ? fit.fit->probability(v) : nan_v);
       yt.push_back(trials.fit ? trials.fit->probability(v) : nan_v);
@@ -785,7 +787,7 @@ void write_figure(const std::filesystem::path& file, const std::vector<ida_point
                           ", beta " + ens::detail::number_text(std::round(fit.fit->dispersion * 1000) / 1000) + ")",
                       x, yc, {.colour = "#0072b2"});
     if (trials.fit) frag.add_series("lognormal ML, runs as trials", x, yt, {.colour = "#999999", .line_width = 1.5, .dashed = true});
-    frag.set_x_range(0, ymax * 1.05);
+    frag.set_x_range(0, frag_max);
   }
   // the records' capacities (bracket middles) at plotting positions (i - 0.5) / n
   std::vector<double> cx, cy;
@@ -807,7 +809,7 @@ void write_figure(const std::filesystem::path& file, const std::vector<ida_point
         cy.push_back((static_cast<double>(i) + 0.5) / static_cast<double>(mids.size()));
       }
   }
-  frag.add_series("records' collapse capacities", cx, cy,
+  frag.add_series("records' collapse capacities (bracket middles)", cx, cy,
                   {.colour = "#d55e00", .line = false, .markers = true, .marker_radius = 4});
   frag.set_legend(eio::legend_position::bottom_right);
 

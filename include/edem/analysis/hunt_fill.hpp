@@ -11,8 +11,8 @@
 ///    level below the lowest collapsing one (0 if there is none) and that lowest one, until
 ///    the bracket is narrower than `tolerance` times its upper end.
 /// 3. **Fill** the largest gap between the levels that did not collapse (up to the bracket's
-///    lower end; not below the lowest one) with its middle, while the budget lasts and the largest gap is
-///    wider than `fill_tolerance` times the bracket's upper end.
+///    lower end; not below the lowest one) with its middle, while the budget lasts and the
+///    largest gap is wider than `fill_tolerance` times the bracket's upper end.
 ///
 /// The levels are whatever the caller scales by (a target PGA, Sa(T1), a scale factor), in
 /// one unit. The function is pure: the same runs give the same next level, so a suite can be
