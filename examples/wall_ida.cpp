@@ -120,19 +120,21 @@ const double nan_v = std::numeric_limits<double>::quiet_NaN();
 struct wall_options {
   double top_mass = 2000;    ///< kg, storey mass on the beam
   double h = 0.0003;         ///< -, particle damping (about 5 % in the sway mode)
-  double d3_mm = edem::specimens::shear_wall_params{}.nail_d3 * 1e3;
-  double cell_mm = edem::specimens::shear_wall_params{}.cell * 1e3;
-  double spacing_mm = edem::specimens::shear_wall_params{}.member_spacing * 1e3;
-  double nail_mm = edem::specimens::shear_wall_params{}.nail_spacing * 1e3;
+  double d3_mm = edem::specimens::shear_wall_params{}.nail_d3 * 1e3;                ///< mm, CN50 D3
+  double cell_mm = edem::specimens::shear_wall_params{}.cell * 1e3;                 ///< mm, panel cells
+  double spacing_mm = edem::specimens::shear_wall_params{}.member_spacing * 1e3;    ///< mm, frame particles
+  double nail_mm = edem::specimens::shear_wall_params{}.nail_spacing * 1e3;         ///< mm, nails
   double sample_ms = 1.0;    ///< ms between drift samples
 
-  /// The text that identifies the wall in every case's key.
+  /// The text that identifies the wall in every case's key. Change it with make_wall (the
+  /// "set-up" version at least): a stored case is reused only under the same key, so a
+  /// wall built differently must not keep the old text.
   [[nodiscard]] std::string describe() const {
-    return "wall basic_shear_wall<trilinear_with<slip_pinching>> no-rod tie-rods top_mass_kg=" + num(top_mass) +
+    return "wall set-up v1 basic_shear_wall<trilinear_with<slip_pinching>> no-rod tie-rods top_mass_kg=" + num(top_mass) +
            " h=" + num(h) + " d3_mm=" + num(d3_mm) + " cell_mm=" + num(cell_mm) + " spacing_mm=" +
            num(spacing_mm) + " nail_spacing_mm=" + num(nail_mm) + " sample_ms=" + num(sample_ms);
   }
-  static std::string num(double v) { return ens::detail::number_text(v); }
+  static std::string num(double v) { return ens::number_text(v); }
 };
 
 /// The wall for a run of `duration` s under a ground acceleration: the one place the model
@@ -273,7 +275,12 @@ struct options {
 
 std::vector<double> parse_list(const std::string& option, const std::string& text) {
   std::vector<double> v;
-  for (const auto& part : ens::detail::split(text, ',')) {
+  std::vector<std::string> parts{""};
+  for (const char c : text) {
+    if (c == ',') parts.emplace_back();
+    else parts.back() += c;
+  }
+  for (const auto& part : parts) {
     double x = 0;
     const auto r = std::from_chars(part.data(), part.data() + part.size(), x);
     if (part.empty() || r.ec != std::errc() || r.ptr != part.data() + part.size() || !(x > 0) || !std::isfinite(x))
@@ -474,7 +481,7 @@ class suite {
   }
 
  private:
-  static std::string num(double v) { return ens::detail::number_text(v); }
+  static std::string num(double v) { return ens::number_text(v); }
   const options& m_o;
   std::vector<suite_record> m_records;
 };
@@ -680,7 +687,7 @@ fit_result fit_trials(const std::vector<ida_point>& pts, bool sa, std::string im
 void write_ida_csv(const std::filesystem::path& file, const std::vector<ida_point>& pts, const suite& s) {
   std::string text = "record,scale,pga_g,sa_t1_g,peak_drift_rad,residual_drift_rad,collapsed,nails_failed,"
                      "first_failure_s,end_s,run_time_s\n";
-  const auto num = [](double v) { return ens::detail::number_text(v); };
+  const auto num = [](double v) { return ens::number_text(v); };
   for (const auto& p : pts) {
     const auto& r = p.outcome->result;
     text += s.records()[p.record].name + "," + num(p.scale) + "," + num(p.pga) + "," + num(p.sa) + "," + num(p.peak) +
@@ -711,15 +718,15 @@ void write_fragility(const std::filesystem::path& file, const options& o, const 
     const double z = fv->number("damping_ratio");
     if (std::isfinite(z)) j.set("first_mode_damping_ratio", z);
     j.set("first_period_method",
-          "free vibration of the model after a one-cycle sine pulse (" + ens::detail::number_text(fv_pulse_g) +
-              " g, " + ens::detail::number_text(fv_pulse_period) + " s): mean period between upward zero "
+          "free vibration of the model after a one-cycle sine pulse (" + ens::number_text(fv_pulse_g) +
+              " g, " + ens::number_text(fv_pulse_period) + " s): mean period between upward zero "
               "crossings of the top drift over " + fv->text("periods") + " periods; damping ratio from the "
               "logarithmic decrement of the peaks")
         .set("free_vibration_amplitude_rad", fv->number("amplitude_rad"));
   } else {
     j.set_null("first_period_s");
   }
-  j.set("collapse_criterion", "peak drift angle >= 1/" + ens::detail::number_text(o.collapse_inv) +
+  j.set("collapse_criterion", "peak drift angle >= 1/" + ens::number_text(o.collapse_inv) +
                                   " rad, or every nail failed")
       .set("scaling", o.hunt ? "hunt-and-fill on the target PGA" : "fixed grid of target PGAs");
   j.set("fragility", fit_json(fits[0]));
@@ -783,8 +790,8 @@ void write_figure(const std::filesystem::path& file, const std::vector<ida_point
       yt.push_back(trials.fit ? trials.fit->probability(v) : nan_v);
     }
     if (fit.fit)
-      frag.add_series("lognormal ML, capacities (median " + ens::detail::number_text(std::round(fit.fit->median * 1000) / 1000) +
-                          ", beta " + ens::detail::number_text(std::round(fit.fit->dispersion * 1000) / 1000) + ")",
+      frag.add_series("lognormal ML, capacities (median " + ens::number_text(std::round(fit.fit->median * 1000) / 1000) +
+                          ", beta " + ens::number_text(std::round(fit.fit->dispersion * 1000) / 1000) + ")",
                       x, yc, {.colour = "#0072b2"});
     if (trials.fit) frag.add_series("lognormal ML, runs as trials", x, yt, {.colour = "#999999", .line_width = 1.5, .dashed = true});
     frag.set_x_range(0, frag_max);

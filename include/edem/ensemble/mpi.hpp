@@ -242,7 +242,16 @@ inline std::vector<case_outcome> unpack_outcomes(const std::vector<case_spec>& c
 /// case's outcome on every rank.
 template <class Run>
 [[nodiscard]] std::vector<case_outcome> run(const std::vector<case_spec>& cases, Run&& fn, const run_options& o,
-                                            MPI_Comm comm = MPI_COMM_WORLD) {
+                                            MPI_Comm user_comm = MPI_COMM_WORLD) {
+  // a communicator of its own, so that no message of the caller's is taken for one of ours
+  struct own_comm {
+    MPI_Comm c = MPI_COMM_NULL;
+    explicit own_comm(MPI_Comm from) { detail::check(MPI_Comm_dup(from, &c), "MPI_Comm_dup"); }
+    own_comm(const own_comm&) = delete;
+    own_comm& operator=(const own_comm&) = delete;
+    ~own_comm() { MPI_Comm_free(&c); }
+  } own(user_comm);
+  const MPI_Comm comm = own.c;
   int rank = 0, size = 1;
   detail::check(MPI_Comm_rank(comm, &rank), "MPI_Comm_rank");
   detail::check(MPI_Comm_size(comm, &size), "MPI_Comm_size");
@@ -276,7 +285,7 @@ template <class Run>
       const auto idx = static_cast<std::size_t>(k);
       const case_outcome out = ensemble::detail::run_one(fn, idx);
       detail::packer p;
-      p.u64(k).str(ensemble::detail::number_text(out.run_time_s));
+      p.u64(k).str(ensemble::number_text(out.run_time_s));
       if (out.state == case_state::finished) {
         p.str(format_case(cases[idx], out.result, out.run_time_s));
         detail::send(p.bytes(), 0, detail::tag_result, comm);

@@ -65,16 +65,16 @@
 
 namespace edem::ensemble {
 
-namespace detail {
-
-/// Shortest text that reads back as the same double (std::to_chars); "" for NaN (a missing
-/// value in CSV); infinities as "inf" / "-inf".
-inline std::string number_text(double v) {
+/// The shortest text that reads back as the same double (std::to_chars), as rows store
+/// numbers; "" for NaN (a missing value in CSV); infinities as "inf" / "-inf".
+[[nodiscard]] inline std::string number_text(double v) {
   if (std::isnan(v)) return {};
   std::array<char, 40> s{};
   const auto r = std::to_chars(s.data(), s.data() + s.size(), v);
   return std::string(s.data(), r.ptr);
 }
+
+namespace detail {
 
 /// Value text: no separator, quote or line break (rows are written as CSV lines).
 inline bool plain_text(std::string_view s) {
@@ -123,7 +123,7 @@ inline std::string join(const std::vector<std::string>& v, char sep) {
 /// reads back as the same double, so rows compare bit for bit as text.
 class row {
  public:
-  row& add(std::string name, double value) { return put(std::move(name), detail::number_text(value)); }
+  row& add(std::string name, double value) { return put(std::move(name), number_text(value)); }
   template <std::integral T>
     requires(!std::same_as<T, bool> && !std::same_as<T, char>)
   row& add(std::string name, T value) {
@@ -254,7 +254,7 @@ inline constexpr std::string_view case_file_magic = "edem ensemble case v1";
 /// The text of a case file: magic, id, key, run time, columns, values, "end".
 [[nodiscard]] inline std::string format_case(const case_spec& c, const row& r, double run_time_s) {
   std::string s(case_file_magic);
-  s += "\nid=" + c.id + "\nkey=" + c.key + "\nrun_time_s=" + detail::number_text(run_time_s) +
+  s += "\nid=" + c.id + "\nkey=" + c.key + "\nrun_time_s=" + number_text(run_time_s) +
        "\ncolumns=" + detail::join(r.names(), ',') + "\nvalues=" + detail::join(r.values(), ',') + "\nend\n";
   return s;
 }
