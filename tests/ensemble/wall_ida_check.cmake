@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Checks of examples/wall_ida on a tiny suite (a coarse wall, 2 short synthetic records, 2
 # target PGAs: the free vibration and 4 runs, a few seconds), run as
-#   cmake -DMODE=<determinism|kill|mpi> -DEXE=<wall_ida> -DOUT=<scratch dir>
+#   cmake -DMODE=<determinism|kill|records|mpi> -DEXE=<wall_ida> -DOUT=<scratch dir>
 #         [-DMPIEXEC=<mpiexec> -DNP_FLAG=<-n>] -P wall_ida_check.cmake
 #
 # determinism: ida.csv (but for its run_time_s column) and fragility.json (but for the sum of
@@ -11,9 +11,10 @@
 # kill: a run killed (SIGKILL, --kill-after 2) with 2 cases finished and one in flight leaves
 #   exactly those 2 case files; the rerun does not run them again (it runs 3 cases, the 2
 #   files stay byte for byte as they were) and ends with the files of an unbroken run.
+# records: a folder of two plain records (written here) is read and run, on 1 and 2 threads.
 # mpi: hunt-and-fill in rounds on 3 ranks (oversubscribed) gives the rows of 1 thread.
 if(NOT MODE OR NOT EXE OR NOT OUT)
-  message(FATAL_ERROR "usage: cmake -DMODE=<determinism|kill|mpi> -DEXE=<wall_ida> -DOUT=<dir> -P wall_ida_check.cmake")
+  message(FATAL_ERROR "usage: cmake -DMODE=<determinism|kill|records|mpi> -DEXE=<wall_ida> -DOUT=<dir> -P wall_ida_check.cmake")
 endif()
 set(tiny --n-records 2 --record-s 1.2 --quiet-s 0.3 --pga-grid 0.8,2.4 --fv-s 2.5
          --nail-spacing-mm 300 --cell-mm 300 --spacing-mm 300)
@@ -145,6 +146,46 @@ elseif(MODE STREQUAL "kill")
   endforeach()
   expect_same(whole killed)
   message(STATUS "wall_ida kill-and-rerun passed: ${n} cases kept, 3 run again, files as unbroken")
+elseif(MODE STREQUAL "records")
+  # a folder of two plain records (triangle waves, gal, 0.01 s steps), written here
+  file(MAKE_DIRECTORY "${OUT}/records")
+  foreach(rec IN ITEMS a b)
+    if(rec STREQUAL "a")
+      set(period 40)  # samples
+    else()
+      set(period 28)
+    endif()
+    math(EXPR quarter "${period} / 4")
+    math(EXPR three_quarters "3 * ${quarter}")
+    set(text "time_s,accel_gal\n")
+    foreach(k RANGE 120)
+      math(EXPR phase "${k} % ${period}")
+      if(phase LESS quarter)
+        math(EXPR a "400 * ${phase} / ${quarter}")
+      elseif(phase LESS three_quarters)
+        math(EXPR a "400 - 400 * (${phase} - ${quarter}) / ${quarter}")
+      else()
+        math(EXPR a "-400 + 400 * (${phase} - ${three_quarters}) / ${quarter}")
+      endif()
+      math(EXPR sec "${k} / 100")
+      math(EXPR cent "${k} % 100")
+      if(cent LESS 10)
+        set(cent "0${cent}")
+      endif()
+      string(APPEND text "${sec}.${cent},${a}\n")
+    endforeach()
+    file(WRITE "${OUT}/records/rec_${rec}.txt" "${text}")
+  endforeach()
+  set(folder --records "${OUT}/records" --format plain --units gal --quiet-s 0.3 --pga-grid 0.8,2.4 --fv-s 2.5
+             --nail-spacing-mm 300 --cell-mm 300 --spacing-mm 300)
+  run(f1 ${folder} --threads 1)
+  run(f2 ${folder} --threads 2)
+  expect_same(f1 f2)
+  results(r f1)
+  if(NOT r MATCHES "\nrec_a.txt,[^\n]*\nrec_a.txt,[^\n]*\nrec_b.txt,[^\n]*\nrec_b.txt,")
+    message(FATAL_ERROR "expected two rows for each of rec_a.txt and rec_b.txt:\n${r}")
+  endif()
+  message(STATUS "wall_ida record folder passed")
 elseif(MODE STREQUAL "mpi")
   if(NOT MPIEXEC)
     message(FATAL_ERROR "MODE mpi needs -DMPIEXEC=<mpiexec>")
