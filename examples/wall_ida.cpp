@@ -49,7 +49,8 @@
 // killed job loses only the runs in flight), and a case file of other settings under the same
 // name is refused. --threads N (0: all cores) runs N cases at once; under MPI the cases are
 // spread over the ranks, one at a time per rank, rank 0 handing them out as ranks become free
-// and writing every file. Job array: --case-range A:B runs only cases A..B-1 (`--list` shows
+// and writing every file. (The default --threads 0 takes every core of the machine: give a
+// job-array task the cores it was allotted.) Job array: --case-range A:B runs only cases A..B-1 (`--list` shows
 // them; in hunt mode a case is a record, 0 the free vibration), every task into the same OUT
 // (or copy the case files together), then `--collect` writes the outputs from all case files.
 //
@@ -909,6 +910,7 @@ void write_outputs(const options& o, const suite& s, const suite_result& res) {
 int run(int argc, char** argv, const executor& ex) {
   options o;
   if (!parse(argc, argv, o)) return 0;
+  if (o.list && ex.rank != 0) return 0;  // one list, from rank 0
   const suite s(o, make_records(o));
   if (!o.list && ex.rank == 0) {
     eio::ensure_directory(o.out);
