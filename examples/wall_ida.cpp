@@ -29,7 +29,7 @@
 //
 // **The wall** (make_wall, the one place it is set up): basic_shear_wall<trilinear_with<
 // slip_pinching>>, no loading rod, tie-rods on both columns, a --top-mass-kg storey mass
-// (2000 kg), particle damping --h 0.0003 (about 5 % of critical in the sway mode; see
+// (2000 kg), particle damping --h 0.00036 (4.9 % of critical in the sway mode; see
 // wall_earthquake.cpp), --d3-mm, --cell-mm, --spacing-mm, --nail-spacing-mm as there
 // (larger spacings: a quick, coarse wall). The drift is sampled every --sample-ms (1 ms).
 //
@@ -120,7 +120,7 @@ const double nan_v = std::numeric_limits<double>::quiet_NaN();
 /// Every option of the wall (wall_earthquake's).
 struct wall_options {
   double top_mass = 2000;    ///< kg, storey mass on the beam
-  double h = 0.0003;         ///< -, particle damping (about 5 % in the sway mode)
+  double h = 0.00036;        ///< -, particle damping (4.9 % in the sway mode, wall_earthquake.cpp)
   double d3_mm = edem::specimens::shear_wall_params{}.nail_d3 * 1e3;                ///< mm, CN50 D3
   double cell_mm = edem::specimens::shear_wall_params{}.cell * 1e3;                 ///< mm, panel cells
   double spacing_mm = edem::specimens::shear_wall_params{}.member_spacing * 1e3;    ///< mm, frame particles
@@ -131,7 +131,8 @@ struct wall_options {
   /// "set-up" version at least): a stored case is reused only under the same key, so a
   /// wall built differently must not keep the old text.
   [[nodiscard]] std::string describe() const {
-    return "wall set-up v1 basic_shear_wall<trilinear_with<slip_pinching>> no-rod tie-rods top_mass_kg=" + num(top_mass) +
+    return "wall set-up v2 basic_shear_wall<trilinear_with<slip_pinching>> no-rod tie-rods "
+           "bearing=embedment tie-rod=rod top_mass_kg=" + num(top_mass) +
            " h=" + num(h) + " d3_mm=" + num(d3_mm) + " cell_mm=" + num(cell_mm) + " spacing_mm=" +
            num(spacing_mm) + " nail_spacing_mm=" + num(nail_mm) + " sample_ms=" + num(sample_ms);
   }
