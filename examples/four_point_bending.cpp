@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Four-point bending of a 10 x 10 cm timber member (METHOD.md sections 5 and 6.1).
+// Four-point bending of a 10 x 10 cm timber member (docs/method.md sections 5 and 6.1).
 //
 // The member is a chain of particles with normal springs Kn = MOE A / L and rotational
 // springs Ks = kb MOE. The paper calibrated kb by simulating a bending test at several Ks and

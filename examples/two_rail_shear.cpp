@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Two-rail shear test of a plywood panel (METHOD.md sections 5 and 6.2).
+// Two-rail shear test of a plywood panel (docs/method.md sections 5 and 6.2).
 //
 // The panel is a lattice of particles joined horizontally, vertically and along both
 // diagonals of every cell (build/panel.hpp); in pure shear only the diagonals work and the

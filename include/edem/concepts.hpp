@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// The roles of the library, each a concept with one job (DESIGN.md section 1).
+/// The roles of the library, each a concept with one job (docs/architecture.md section 1).
 ///
 /// A **law** is a 1-D constitutive law: a generalised force P(d) from a generalised
 /// deformation d (N from m for axial and slip springs, N m from rad for angular ones),

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Characteristic values of a wall (METHOD.md section 7) and the monotonic envelope.
+// Characteristic values of a wall (docs/method.md section 7) and the monotonic envelope.
 // Every expected value is derived by hand in the comments, as a closed form of the curve's
 // parameters; nothing here was copied from the code's output.
 

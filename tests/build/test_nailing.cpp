@@ -23,7 +23,7 @@ using wall_model = edem::model<double, 2, edem::particle_viscous, edem::central_
                                normal, rotational, nail_spring>;
 using V = edem::vec<double, 2>;
 
-/// CN50 initial stiffness P1 / D1 = 0.75 kN / 0.6 mm (METHOD.md section 5, Table 1) [N/m].
+/// CN50 initial stiffness P1 / D1 = 0.75 kN / 0.6 mm (docs/method.md section 5, Table 1) [N/m].
 constexpr double k_cn50 = 0.75e3 / 0.6e-3;
 
 using edem_test::expect_error;

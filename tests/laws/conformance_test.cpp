@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Conformance of the nonlinear laws (DESIGN.md section 4), float and double:
+// Conformance of the nonlinear laws (docs/architecture.md section 4), float and double:
 // zero force at zero deformation, force = dE/dd by finite differences inside every branch,
 // first loading of every hysteresis rule on the envelope, broken stays broken.
 // (The same laws inside one-spring models: model_conformance_test.cpp.)

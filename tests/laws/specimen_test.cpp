@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Joint specimens in a model (the paper's joint tests, METHOD.md section 5): a fixed node and
+// Joint specimens in a model (the paper's joint tests, docs/method.md section 5): a fixed node and
 // a node driven by a prescribed displacement ramp, the spring force read from the store after
 // every step and compared with Table 1 / Table 2 written out independently (law_test
 // reference curves in kN and mm); the fracture event checked against the step where the

@@ -8,7 +8,7 @@
 //    viscous damping h: C = 2 h sqrt(m k), so the damping ratio is h) vs the closed-form sine
 //    response (transient peak and steady-state amplitude), within 1 %;
 //  - the model vs Nigam-Jennings under synthetic records (filtered noise, Ricker), within 1 %
-//    in peak displacement (the criterion); the measured errors are far smaller.
+//    in peak displacement; the measured errors are far smaller.
 #include <edem/analysis/response_spectrum.hpp>
 #include <edem/damping/particle_viscous.hpp>
 #include <edem/integrators/central_difference.hpp>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Four-point bending specimen (METHOD.md section 6.1) against closed forms:
+// Four-point bending specimen (docs/method.md section 6.1) against closed forms:
 // - Euler-Bernoulli d_EB = P a (3 l^2 - 4 a^2) / (48 E I), numbers by hand;
 // - the uniform chain's exact deflection by virtual work (trapezoidal rule of M m / E I):
 //   d_chain = (E I / (L Ks)) (d_EB + L^2 P a / (12 E I)). With Ks = E I / L the chain is

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Plywood-sheathed shear wall (specimens/shear_wall.hpp, METHOD.md 6.3 and 7).
+// Plywood-sheathed shear wall (specimens/shear_wall.hpp, docs/method.md sections 6.3 and 7).
 #include <doctest/doctest.h>
 
 #include <edem/specimens/shear_wall.hpp>

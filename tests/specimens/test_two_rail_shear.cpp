@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Two-rail shear specimen (METHOD.md section 6.2): the lattice's simulated shear modulus
+// Two-rail shear specimen (docs/method.md section 6.2): the lattice's simulated shear modulus
 // against the input G. In the middle of the shear zone the panel is in pure shear, where
 // only the diagonals stretch and G t = 2 kd a b / (a^2 + b^2) (= kd for square cells) holds
 // exactly; what remains is the free ends' boundary layer leaking into the middle region

@@ -2,7 +2,7 @@
 #pragma once
 /// \file
 /// Characteristic values of a shear wall from its monotonic load-displacement curve, by the
-/// Japanese evaluation method (METHOD.md section 7): Pmax, yield (Py, dy, K), ultimate (du),
+/// Japanese evaluation method (docs/method.md section 7): Pmax, yield (Py, dy, K), ultimate (du),
 /// equal-area elasto-plastic bilinear (Pu, dv), ductility mu, structural characteristic
 /// factor Ds, loads at 1/150 and 1/120 rad, short-term allowable shear P0 and wall ratio.
 ///
@@ -33,13 +33,14 @@
 ///   rounding); Py <= Pmax; an equal-area bilinear exists (du^2 >= 2 S / K).
 /// Every result field is finite; a computation that overflows throws std::domain_error.
 ///
-/// Choices where METHOD.md is silent
-/// ---------------------------------
+/// Choices where the method is silent (docs/method.md section 7.3)
+/// ---------------------------------------------------------------
 /// - Evaluation range: only the curve up to the ultimate-angle limit d_lim = ultimate_angle *
 ///   height (1/15 rad) is evaluated; a longer curve is cut at d_lim (interpolated) before
 ///   anything else, including Pmax (`cut_at_ultimate_angle` says so). This keeps
 ///   d_Pmax <= du and makes du = min(0.8 Pmax point, 1/15 rad), which is how the guideline is
-///   commonly applied (METHOD.md only says "if it never does within the test").
+///   commonly applied (the method itself leaves the case of a curve that never drops to
+///   0.8 Pmax open).
 /// - Pmax is the largest sampled load; d_Pmax is the displacement of its FIRST occurrence, and
 ///   "after the peak" means after that sample.
 /// - 0.1/0.4/0.9 Pmax points and dy: first upward crossing of the level, linearly

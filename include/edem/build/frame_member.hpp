@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// Frame member builder (columns, sills, beams, studs): a chain of particles along the
-/// member axis, METHOD.md sections 1 and 3.
+/// member axis, docs/method.md sections 1 and 3.
 ///
 ///     using normal = edem::spring<edem::axial, edem::linear>;
 ///     using rotational = edem::spring<edem::angular, edem::linear>;
@@ -19,7 +19,7 @@
 ///
 ///     Ks = 2 E I / (L1 + L2)        (L1, L2: its two segments; = E I / L when uniform)
 ///
-/// which is E I / L of METHOD.md for a uniform chain. Why the mean of the arms: the spring
+/// which is E I / L (docs/method.md section 3.4) for a uniform chain. Why the mean of the arms: the spring
 /// lumps the bending energy of its tributary length (L1 + L2)/2, where the curvature is
 /// kappa = theta / ((L1 + L2)/2), so E I kappa^2 (L1 + L2)/4 = Ks theta^2 / 2. Alternatively
 /// `kb` > 0 gives the paper's calibrated form `Ks = kb * MOE` at every interior particle

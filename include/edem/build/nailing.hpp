@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Nailing builder: nail springs between panel particles and frame particles, METHOD.md
-/// sections 1 and 3 ("a nonlinear joint spring between a panel particle and a frame
-/// particle at the nail position (initially coincident)").
+/// Nailing builder: nail springs between panel particles and frame particles, docs/method.md
+/// sections 1 and 3.6: each nail is one nonlinear spring joining a panel particle to a frame
+/// particle at the nail's position, the two particles coincident before loading.
 ///
 ///     using nail = edem::spring<edem::slip, edem::trilinear>;
 ///     auto at = edem::build::perimeter_nail_positions<double>({0.05, 0.05}, {0.85, 2.45}, 0.150);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// Panel (plywood sheathing) builder: a lattice of particles joined horizontally,
-/// vertically and along both diagonals of every cell by normal springs, METHOD.md section 1.
+/// vertically and along both diagonals of every cell by normal springs, docs/method.md section 1.
 ///
 ///     edem::build::panel_spec<double> p;
 ///     p.origin = {0.0, 0.0}; p.width = 0.9; p.height = 2.5;    // m
@@ -29,7 +29,7 @@
 /// and comparing with the plane-stress energy per unit area
 /// W = t (C11 eps_xx^2/2 + C22 eps_yy^2/2 + C12 eps_xx eps_yy + G gamma^2/2):
 ///
-///     G t   = 2 kd a b / c^2                 (square cell: G t = kd, METHOD.md's check)
+///     G t   = 2 kd a b / c^2                 (square cell: G t = kd, docs/method.md 3.5)
 ///     C12 t = 2 kd a b / c^2   = G t         (Cauchy relation of central-force lattices)
 ///     C11 t = kx a/b + 2 kd a^3/(b c^2)      (square: kx + kd)
 ///     C22 t = ky b/a + 2 kd b^3/(a c^2)      (square: ky + kd)
@@ -59,7 +59,7 @@
 /// horizontal (vertical) edges, so an interior edge carries the full kx and a boundary edge
 /// kx/2. Then every homogeneous strain of the finite panel stores exactly W x area, boundary
 /// included (a uniform stress state is reproduced without a boundary layer). With
-/// `half_boundary_edges = false` boundary edges get the full kx (METHOD.md's literal lattice;
+/// `half_boundary_edges = false` boundary edges get the full kx (the lattice as docs/method.md section 3.5 draws it;
 /// the boundary row is then stiffer in extension by one half-cell).
 ///
 /// **Masses.** density x volume by tributary area: each cell gives rho t a b / 4 to each

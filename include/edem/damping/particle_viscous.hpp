@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Particle viscous damping, METHOD.md section 2: m a + C v = F with C = 2 h sqrt(m k).
+/// Particle viscous damping, docs/method.md section 2: m a + C v = F with C = 2 h sqrt(m k).
 ///
 /// The paper does not say which spring constant k is; edem takes for each particle the sum
 /// over its attached springs of the initial stiffness that spring presents at that node

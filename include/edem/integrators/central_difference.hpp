@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Central difference (leapfrog), METHOD.md section 2. Velocities live at half steps:
+/// Central difference (leapfrog), docs/method.md section 2. Velocities live at half steps:
 ///
 ///     v(n+1/2) = [ (1 - C dt/2m) v(n-1/2) + dt F(n)/m ] / (1 + C dt/2m)
 ///     x(n+1)   = x(n) + dt v(n+1/2)

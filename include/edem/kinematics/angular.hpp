@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Three-node rotational (bending) spring, METHOD.md section 3. Planar (D = 2) only.
+/// Three-node rotational (bending) spring, docs/method.md section 3. Planar (D = 2) only.
 ///
 /// Nodes (A, B, C) with vertex B; a = x_A - x_B, c = x_C - x_B. theta is the signed angle
 /// from a to c, theta = atan2(a x c, a . c). The deformation is theta - theta0 wrapped
@@ -10,7 +10,8 @@
 ///
 /// With E = Ks d^2 / 2 and M = Ks d: dtheta/dx_A = -perp(a)/|a|^2,
 /// dtheta/dx_C = perp(c)/|c|^2, dtheta/dx_B = -(sum of those), so
-/// F_A = M perp(a)/|a|^2, F_C = -M perp(c)/|c|^2, F_B = -(F_A + F_C): METHOD.md's formulas.
+/// F_A = M perp(a)/|a|^2, F_C = -M perp(c)/|c|^2, F_B = -(F_A + F_C): the forces of docs/method.md
+/// section 3.3.
 /// The forces have zero sum and zero moment about any point.
 ///
 /// The angle function is a policy (math/atan2.hpp): `angular` uses the branch-free

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Axial (normal) spring kinematics, METHOD.md section 3.
+/// Axial (normal) spring kinematics, docs/method.md section 3.
 ///
 /// Two nodes i, j; length L = |x_j - x_i|, deformation d = L - L0 (elongation, tension
 /// positive). Gradient: dd/dx_j = n, dd/dx_i = -n with n = (x_j - x_i) / L, so a positive

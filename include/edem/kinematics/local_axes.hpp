@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Local-axes components of a 2-node joint, METHOD.md section 3 ("axial along the member";
-/// "a linear or trilinear shear component in the joint's local axes") and DESIGN.md
-/// section 1 ("local-axes joints: axial and shear components, each with its own law").
+/// Local-axes components of a 2-node joint (docs/method.md section 3.8; docs/architecture.md
+/// section 1): a frame joint's deformation split into a component along the member and one
+/// across it, each component a kinematics of its own that any law can drive.
 ///
 /// A frame joint (column to sill/beam) joins node i (e.g. the sill) and node j (the column
 /// end), usually coincident or at a small offset s0 = x_j - x_i. Its relative displacement

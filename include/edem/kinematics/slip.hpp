@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Slip kinematics for nailed joints, METHOD.md section 3.
+/// Slip kinematics for nailed joints, docs/method.md section 3.
 ///
 /// Two nodes i (panel) and j (frame) that start coincident (or at a given offset s0).
 /// Slip vector s = (x_j - x_i) - s0, deformation d = |s| >= 0, gradient dd/dx_j = s/|s|,

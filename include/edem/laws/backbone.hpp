@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// One side of a piecewise-linear envelope (a "backbone" or skeleton curve), the building
-/// block of the trilinear, pentalinear and generic piecewise-linear laws (METHOD.md
-/// section 3, Figs. 7 and 8 of the paper).
+/// block of the trilinear, pentalinear and generic piecewise-linear laws (docs/method.md
+/// section 3.7, Figs. 7 and 8 of the paper).
 ///
 /// Constitutive law of one side, in terms of the deformation magnitude a = |d| >= 0:
 ///
@@ -33,7 +33,7 @@ namespace edem {
 
 /// What an envelope side does past its last point.
 enum class continuation : std::uint8_t {
-  fracture,  ///< at or past D_last the spring breaks, for good (METHOD.md section 4)
+  fracture,  ///< at or past D_last the spring breaks, for good (docs/method.md section 4)
   hold,      ///< past D_last the force stays at P_last
   extend,    ///< past D_last the force continues with the slope of the last segment
 };

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// Frame joint (column to sill/beam with a metal fastener) as two linked springs,
-/// METHOD.md section 3 ("frame joint spring, pentalinear ... axial along the member; ... a
-/// linear or trilinear shear component in the joint's local axes") and section 4.
+/// docs/method.md sections 3.8 and 4: a pentalinear spring along the member and a linear (or
+/// trilinear) spring across it, both in the joint's local axes, removed together on fracture.
 ///
 ///     using joint_axial = edem::spring<edem::axial_component, edem::pentalinear>;
 ///     using joint_shear = edem::spring<edem::shear_component, edem::breakable<edem::linear>>;
@@ -18,7 +18,7 @@
 ///
 /// **Linking rule: when either component's law breaks, the whole joint is removed** (both
 /// springs): the paper removes "the spring elements connecting the relating two elements"
-/// when the deformation reaches D3 (its Eq. 7, METHOD.md section 4), i.e. the fastener is
+/// when the deformation reaches D3 (its Eq. 7, docs/method.md section 4), i.e. the fastener is
 /// gone in every direction. With the usual choice (pentalinear axial, linear shear) the joint
 /// fails when the tension elongation reaches D3, which also removes the shear component; a
 /// trilinear shear component breaking at its D3 likewise removes the axial one (and with it

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Nonlinear joint laws as envelope x hysteresis rule (DESIGN.md section 1: "Hysteresis
+/// Nonlinear joint laws as envelope x hysteresis rule (docs/architecture.md section 1: "Hysteresis
 /// (unloading/reloading rules) is its own policy, composed into a nonlinear law").
 ///
 ///     hysteretic<Envelope, Rule>      e.g. hysteretic<trilinear_envelope, slip_pinching>
@@ -12,7 +12,7 @@
 /// E(d) = -P-(-d) for d < 0. k+ and k- are the initial stiffnesses P1/D1 of the two sides.
 ///
 /// **Fracture** is decided here, the same for every rule, by the paper's maximum-deformation
-/// criterion (METHOD.md section 4, the paper's Eq. 7): the spring breaks in the first
+/// criterion (docs/method.md section 4, the paper's Eq. 7): the spring breaks in the first
 /// evaluation whose deformation reaches a side's fracture limit, d >= D3 (positive side) or
 /// -d >= limit of the negative side (if that side breaks). Since the largest excursion so far
 /// is the running maximum of d, "the maximum excursion reaching D3" and "d >= D3 now" are the

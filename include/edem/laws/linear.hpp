@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Linear elastic law, METHOD.md section 3: P = k d, energy E = k d^2 / 2.
+/// Linear elastic law, docs/method.md section 3: P = k d, energy E = k d^2 / 2.
 ///
 /// Units follow the kinematics: k in N/m for axial and slip springs (P in N, d in m),
 /// in N m/rad for angular springs (P is the moment M, d = theta - theta0 in rad).

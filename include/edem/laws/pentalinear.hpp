@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Pentalinear frame-joint law, METHOD.md sections 3 and 4 (the paper's Fig. 8 and
+/// Pentalinear frame-joint law, docs/method.md sections 3 and 4 (the paper's Fig. 8 and
 /// Table 2: S-HD20 hold-down, CPT corner fastener, C120 clamp between column and sill/beam).
 ///
 /// Sign convention: d = elongation of the joint (tension positive, as `axial` and
@@ -11,7 +11,7 @@
 ///     0  <= d <= D1 : P = P1 d / D1
 ///     D1 <  d <= D2 : linear from (D1,P1) to (D2,P2)      (P2 >= P1)
 ///     D2 <  d <  D3 : linear from (D2,P2) to (D3,P3)      (descending allowed)
-///     d  >= D3      : broken for good (fracture at D3, METHOD.md section 4)
+///     d  >= D3      : broken for good (fracture at D3, docs/method.md section 4)
 ///
 /// Compression side (d < 0, embedment of the wood; D4, P4, D5, P5 given as magnitudes):
 ///

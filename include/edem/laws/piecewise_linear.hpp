@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Generic piecewise-linear joint law: an N-point envelope (N <= 8), METHOD.md section 3
+/// Generic piecewise-linear joint law: an N-point envelope (N <= 8), docs/method.md section 3
 /// (generalises the trilinear envelope of Fig. 7; fracture as in section 4).
 ///
 /// Envelope for the magnitude a = |d| through the origin and (D_1,P_1) ... (D_n,P_n):

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Trilinear joint law with fracture, METHOD.md sections 3 and 4 (the paper's Fig. 7 and
+/// Trilinear joint law with fracture, docs/method.md sections 3 and 4 (the paper's Fig. 7 and
 /// Table 1: CN50 nailed joints; also the tension side of Table 2's frame joints).
 ///
 /// Envelope through the origin and (D1,P1), (D2,P2), (D3,P3), for the magnitude a = |d|:
@@ -8,7 +8,7 @@
 ///     0  <= a <= D1 : P = P1 a / D1
 ///     D1 <  a <= D2 : linear from (D1,P1) to (D2,P2)      (P2 >= P1: may not descend)
 ///     D2 <  a <  D3 : linear from (D2,P2) to (D3,P3)      (descending allowed: P3 < P2)
-///     a  >= D3      : broken for good (fracture, METHOD.md section 4)
+///     a  >= D3      : broken for good (fracture, docs/method.md section 4)
 ///
 /// Just below D3 the spring is intact and carries (almost) P3; the first evaluation with
 /// a >= D3 returns {0, broken = true} and the spring never carries force again, even if the

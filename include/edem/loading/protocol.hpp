@@ -26,7 +26,7 @@
 ///   post-and-beam houses) and used in the JHPA / Building Center of Japan wall evaluations:
 ///   three fully reversed cycles at each apparent shear deformation angle 1/450, 1/300, 1/200,
 ///   1/150, 1/100, 1/75, 1/50 rad, then a monotonic push to 1/15 rad (or failure). Amplitude =
-///   angle x height. The angle list is the one of this project's issue and METHOD.md; the
+///   angle x height. The angle list is the one docs/method.md section 8.1 gives; the
 ///   exact edition is not checked here, and some test programmes add a 1/600 rad step: pass a
 ///   custom list (from_multiples) if yours differs.
 /// - `iso16670`: ISO 16670:2003 (timber structures, joints made with mechanical fasteners,

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Fracture events and observers (DESIGN.md section 1, "Observer").
+/// Fracture events and observers (docs/architecture.md section 1, "Observer").
 ///
 /// An observer is any object with some of these members; the model calls only those that
 /// exist (checked at compile time), so `null_observer` costs nothing:

@@ -356,7 +356,7 @@ class model {
 
   // ----- the step ---------------------------------------------------------------------
 
-  /// One explicit step, phases in the method's order (DESIGN.md section 3).
+  /// One explicit step, phases in the method's order (docs/architecture.md section 3).
   template <class Observer = null_observer>
   void step(Observer& observer) {
     prepare();

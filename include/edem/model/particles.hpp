@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Particle elements as a structure of arrays (DESIGN.md section 2).
+/// Particle elements as a structure of arrays (docs/architecture.md section 2).
 ///
 /// Hot data (positions, velocities, forces) are flat arrays of D scalars per particle so
 /// that a particle's coordinates are adjacent and each field is one contiguous block;

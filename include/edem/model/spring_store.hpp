@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// One contiguous store per spring type (DESIGN.md section 2).
+/// One contiguous store per spring type (docs/architecture.md section 2).
 ///
 /// Topology (node indices), geometry reference, law parameters, law history, broken flags
 /// and last forces live in parallel arrays indexed by the spring's index in its store.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// The joint parameters of the paper (Nakagawa & Ohta 2003, Tables 1 and 2; METHOD.md
+/// The joint parameters of the paper (Nakagawa & Ohta 2003, Tables 1 and 2; docs/method.md
 /// section 5), converted to SI (N, m) in one place: `table_kN` and `table_mm` below. The
 /// tables give loads in kN and displacements in mm; nothing else in edem converts units.
 ///
@@ -14,7 +14,7 @@
 ///   P3 = 1.25 kN = 0.71 P2 is gentle: it crosses 0.8 Pmax (1.40 kN) at 22 mm. Single-shear
 ///   tests of CN50 nails through 9 mm structural plywood into 2x4 lumber in Japanese practice
 ///   (the nailed-joint data behind the platform-frame ("2x4", wood-frame construction)
-///   design guidance, and the characteristic-value method of METHOD.md section 7, which
+///   design guidance, and the characteristic-value method of docs/method.md section 7, which
 ///   defines the ultimate slip as the post-peak fall to 0.8 Pmax) typically reach that point
 ///   at about 20-25 mm slip, with tests run to about 25-30 mm. This is an engineering
 ///   judgement from that body of test data, not a value quoted from a specific table: no
@@ -22,7 +22,7 @@
 /// - Since P3 (< 0.8 P2) is the load AT D3, D3 must lie past the 0.8 Pmax point: 25 mm is
 ///   in the middle of the 20-30 mm range and keeps D3 - D2 (10 mm) of the same order as the
 ///   frame joints' (5-20 mm in Table 2).
-/// Pass your own D3 [m] to cn50() and report the sensitivity (METHOD.md section 5 asks for it).
+/// Pass your own D3 [m] to cn50() and report the sensitivity (docs/method.md section 5 asks for it).
 ///
 /// Table 2's compression side (P4, P5, D4, D5: wood embedment) continues past D5 as the
 /// paper does not say: `continuation::hold` by default, `continuation::extend` on request.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// The benchmark lattice (issue "Benchmarks and a fast core loop"), so that timings compare
+/// The benchmark lattice (docs/architecture.md section 2), so that timings compare
 /// with the reference figures: n x n particles at unit spacing, each perturbed by a uniform
 /// offset in [-0.02, 0.02] (seeded), unit masses; axial springs between horizontal and
 /// vertical neighbours (k = 100 N/m, L0 = 1 m) and along both diagonals of every cell

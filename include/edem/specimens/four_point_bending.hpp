@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Four-point bending of a timber member (METHOD.md sections 5 and 6.1): the calibration of
+/// Four-point bending of a timber member (docs/method.md sections 5 and 6.1): the calibration of
 /// the rotational spring, Ks = kb MOE, against Euler-Bernoulli.
 ///
 /// **Geometry (default).** 10 x 10 cm section, span l = 18 h = 1.8 m, two loads P/2 at the
@@ -291,11 +291,11 @@ struct kb_trial {
   bool converged;
 };
 
-/// Result of the kb calibration (METHOD.md section 5).
+/// Result of the kb calibration (docs/method.md section 5).
 template <class S = double>
 struct kb_calibration {
   S kb{};           ///< m^3, fitted: the chain then reproduces Euler-Bernoulli's deflection
-  S kb_analytic{};  ///< m^3, I / L (Ks = E I / L of METHOD.md section 3)
+  S kb_analytic{};  ///< m^3, I / L (Ks = E I / L of docs/method.md section 3)
   S kb_exact{};     ///< m^3, closed form for the uniform chain (four_point_kb_exact)
   S slope{};        ///< 1/m^2 (N/m per Pa m^3): least-squares P/d = slope kb MOE
   std::vector<kb_trial<S>> trials;

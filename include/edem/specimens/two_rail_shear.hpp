@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Two-rail shear test of a plywood panel (METHOD.md sections 5 and 6.2): the calibration
+/// Two-rail shear test of a plywood panel (docs/method.md sections 5 and 6.2): the calibration
 /// of the panel's diagonal springs, Kn = kg G.
 ///
 /// **Set-up.** The shear zone of a two-rail specimen (the strip of panel between the rails:
@@ -33,7 +33,7 @@
 /// the end layer's residue in the middle region (exponentially small in length / gap) and
 /// the convergence tolerance.
 ///
-/// **Calibration (METHOD.md section 5).** With trial values kd = kg G the simulated G_sim is
+/// **Calibration (docs/method.md section 5).** With trial values kd = kg G the simulated G_sim is
 /// proportional to kd (linear springs, and only the diagonals work in pure shear): fit
 /// G_sim = slope x kg x G by least squares through the origin; kg = 1 / slope reproduces
 /// the input G. Compare with the lattice relation kg = t (a^2 + b^2) / (2 a b) (= t for
@@ -347,7 +347,7 @@ struct kg_calibration {
   std::vector<kg_trial<S>> trials;
 };
 
-/// Calibrates kg (METHOD.md section 5): for every G in `moduli` and trial kg = factor x
+/// Calibrates kg (docs/method.md section 5): for every G in `moduli` and trial kg = factor x
 /// kg_lattice, simulate; fit G_sim = slope x kg x G by least squares through the origin
 /// (linear springs: exact proportionality); kg = 1 / slope reproduces G.
 template <class S>
