@@ -12,10 +12,10 @@
 // values: a quick, coarse wall); --collapse-angle-inv N, --sample-ms, --vtk-every N (0: no
 // snapshots); --checkpoint-every N and --resume (below); --out DIR.
 //
-// Without RECORD: a synthetic record (filtered noise, seed 1, 20 s). --pga-g defaults to
-// 1.2 g (applied to a file record too; 0 keeps a file's own scale): chosen so that the demo
-// shows the first nail failures (at 0.8 g the default wall peaks at 1/30 rad and nothing
-// fails; at 1.2 g a sill-corner nail fails at 3.2 s and the peak drift is 1/17 rad).
+// Without RECORD: a synthetic record (filtered noise, seed 1, 20 s) scaled to 1.2 g; on the
+// default wall it peaks at 1/23 rad and no nail fails (raise --pga-g to drive it further). A
+// RECORD runs as read, at its own scale; --pga-g A scales either record to A g. --format,
+// --units and --component describe a RECORD and are refused without one.
 //
 // Model (specimens/shear_wall.hpp): the loading rod is removed, tie-rods (hold-downs) at
 // both top corners, the CN50 nails with the pinched slip hysteresis (trilinear_with<
@@ -102,6 +102,7 @@ struct record_options {
   std::optional<ld::accel_unit> unit;
   eio::jma_component component = eio::jma_component::ns;
   std::string format_text, unit_text, component_text = "ns";  // as given (run settings)
+  bool component_given = false;
 };
 
 /// Takes RECORD and the string options out of argv (cli.hpp handles only numeric ones).
@@ -117,6 +118,7 @@ std::vector<char*> split_args(int argc, char** argv, record_options& r) {
     else if (a == "--units") r.unit = ld::parse_accel_unit(r.unit_text = value());
     else if (a == "--component") {
       const std::string v = r.component_text = value();
+      r.component_given = true;
       if (v == "ns" || v == "NS") r.component = eio::jma_component::ns;
       else if (v == "ew" || v == "EW") r.component = eio::jma_component::ew;
       else if (v == "ud" || v == "UD") r.component = eio::jma_component::ud;
@@ -163,7 +165,7 @@ int run(int argc, char** argv) {
   record_options ro;
   auto args = split_args(argc, argv, ro);
   shear_wall_params p;
-  double pga_g = 1.2, quiet = 5.0, collapse_inv = 10.0, sample_ms = 5.0;
+  double pga_g = 0.0, quiet = 5.0, collapse_inv = 10.0, sample_ms = 5.0;
   double top_mass = 2000.0, d3_mm = p.nail_d3 * 1e3, noise_s = 20.0;
   double cell_mm = p.cell * 1e3, spacing_mm = p.member_spacing * 1e3, nail_mm = p.nail_spacing * 1e3;
   p.damping_h = 0.00036;  // ~5 % of critical in the sway mode (see the file comment)
@@ -175,7 +177,8 @@ int run(int argc, char** argv) {
                         "select a record file; without RECORD a synthetic filtered-noise record.\n"
                         "--resume (a flag) continues a run from OUT/checkpoint.edem.",
                         "results/wall_earthquake");
-  cli.option("pga-g", pga_g, "scale the record to this PGA [g] (0: as read)")
+  cli.option("pga-g", pga_g,
+             "scale the record to this PGA [g] (0: a RECORD as read, the synthetic one at 1.2 g)")
       .option("top-mass-kg", top_mass, "storey mass on the beam [kg]")
       .option("h", p.damping_h, "particle viscous damping factor h [-]")
       .option("quiet-s", quiet, "zero acceleration appended after the record [s]")
@@ -200,7 +203,11 @@ int run(int argc, char** argv) {
     if (!ro.format) throw std::invalid_argument("a RECORD needs --format (at2, knet, jma or plain)");
     g = eio::read_ground_motion(*ro.record, *ro.format, ro.unit, ro.component);
   } else {
+    if (ro.format || ro.unit || ro.component_given)
+      throw std::invalid_argument("--format, --units and --component describe a RECORD file, and no RECORD was given "
+                                  "(the synthetic record is used without one)");
     g = ld::filtered_noise(0.3 * ld::standard_gravity, noise_s, 0.01, static_cast<std::uint64_t>(seed));
+    if (pga_g == 0) pga_g = 1.2;  // the demo's synthetic record
   }
   if (pga_g > 0) g = ld::scaled_to_pga(std::move(g), pga_g * ld::standard_gravity);
   const double t_record_end = g.time.back();
