@@ -70,6 +70,10 @@ install(FILES
 if(EDEM_BUILD_TESTS OR EDEM_BUILD_EXAMPLES OR EDEM_BUILD_BENCHMARKS OR EDEM_BUILD_FUZZERS OR EDEM_SOAK)
   enable_testing()
 endif()
+if(EDEM_BUILD_TESTS OR EDEM_BUILD_EXAMPLES)
+  # The examples' support headers (not installed): the examples use them, tests test them.
+  add_subdirectory(examples/support)
+endif()
 if(EDEM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

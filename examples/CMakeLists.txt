@@ -1,12 +1,12 @@
 # SPDX-License-Identifier: MIT
-# Each examples/<stem>.cpp is a program named <stem>; examples/common/ holds what they share
-# (headers for the examples only, not part of the library).
+# Each examples/<stem>.cpp is a program named <stem>; examples/support/ holds what they share
+# (the edem_examples_support target, defined by the top-level CMakeLists.txt: headers for the
+# examples only, not part of the library).
 file(GLOB edem_example_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 foreach(src IN LISTS edem_example_sources)
   get_filename_component(stem "${src}" NAME_WE)
   add_executable(${stem} "${src}")
-  target_include_directories(${stem} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/common")
-  target_link_libraries(${stem} PRIVATE edem::edem)
+  target_link_libraries(${stem} PRIVATE edem::edem edem_examples_support)
   edem_target_warnings(${stem})
   edem_target_speed(${stem})
 endforeach()

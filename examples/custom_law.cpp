@@ -20,11 +20,11 @@
 // it breaks at, then builds the paper's shear wall with this nail law and prints its
 // characteristic values. Options: --max-disp-mm (the wall's drive, default 200), --out DIR
 // (the wall's curve.csv).
-#include "example_main.hpp"
+#include <edem_examples/example_main.hpp>
 
 #include <edem/concepts.hpp>
 #include <edem/damping/none.hpp>
-#include <edem/detail/cli.hpp>
+#include <edem_examples/cli.hpp>
 #include <edem/integrators/central_difference.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
@@ -155,7 +155,7 @@ double formula_N(double mm) {
 
 int run(int argc, char** argv) {
   double max_disp_mm = 200;
-  edem::detail::cli cli("custom_law",
+  edem_examples::cli cli("custom_law",
                         "A user nail law (Foschi's curve) from scratch: checked against its\n"
                         "formula, in a one-nail model, and in the paper's shear wall.",
                         "results/custom_law");

@@ -50,15 +50,15 @@
 // continues: curve.csv and failures.csv are rewritten up to the checkpoint and continued, so
 // a run killed at any point and resumed gives the same files as an unbroken run (ctest
 // demo.resume.cyclic_wall checks it).
-#include "example_main.hpp"
-#include "wall_run.hpp"
+#include <edem_examples/example_main.hpp>
+#include <edem_examples/wall_run.hpp>
 
 #include <edem/analysis/cyclic_envelope.hpp>
-#include <edem/detail/cli.hpp>
+#include <edem_examples/cli.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
-#include <edem/io/json.hpp>
-#include <edem/io/svg.hpp>
+#include <edem_examples/json.hpp>
+#include <edem_examples/svg.hpp>
 #include <edem/laws/trilinear.hpp>
 #include <edem/loading/protocol.hpp>
 #include <edem/specimens/shear_wall.hpp>
@@ -79,8 +79,8 @@ using edem::specimens::shear_wall_failure;
 using edem::specimens::shear_wall_params;
 using edem::specimens::shear_wall_sample;
 
-edem::io::json_object cv_json(const edem::characteristic_values& c) {
-  edem::io::json_object s;
+edem_examples::json_object cv_json(const edem::characteristic_values& c) {
+  edem_examples::json_object s;
   s.set("Pmax_kN", c.Pmax * 1e-3).set("d_Pmax_mm", c.d_Pmax * 1e3).set("Py_kN", c.Py * 1e-3)
       .set("dy_mm", c.dy * 1e3).set("K_kN_per_mm", c.K * 1e-6).set("Pu_kN", c.Pu * 1e-3)
       .set("du_mm", c.du * 1e3).set("du_from", std::string(edem::to_string(c.du_from)))
@@ -236,12 +236,12 @@ int run_wall(const options& o, const std::filesystem::path& out) {
     edem::io::write_csv_atomic(out / "envelope.csv", {"side", "displacement_mm", "load_kN"}, cols);
   }
 
-  edem::io::json_object s;
+  edem_examples::json_object s;
   s.set("test", "plywood-sheathed shear wall, reversed cyclic loading (Japanese protocol), "
                 "tie-rods on both columns");
   s.set("nail_law", o.hysteresis ? "trilinear envelope + slip_pinching hysteresis (CN50)"
                                  : "trilinear (nonlinear elastic envelope, CN50)");
-  const auto sides = [&](edem::io::json_object& o, const edem::cyclic_characteristic_values& c) {
+  const auto sides = [&](edem_examples::json_object& o, const edem::cyclic_characteristic_values& c) {
     if (c.positive) o.set("positive", cv_json(*c.positive));
     else o.set("positive_error", c.positive_error);
     if (c.negative) o.set("negative", cv_json(*c.negative));
@@ -250,7 +250,7 @@ int run_wall(const options& o, const std::filesystem::path& out) {
   s.set("evaluated_on", edem::specimens::to_string(edem::specimens::shear_angle::actual));
   sides(s, cv);
   {
-    edem::io::json_object a;
+    edem_examples::json_object a;
     a.set("evaluated_on", edem::specimens::to_string(edem::specimens::shear_angle::apparent));
     sides(a, cv_apparent);
     s.set("apparent_angle", a);
@@ -260,9 +260,9 @@ int run_wall(const options& o, const std::filesystem::path& out) {
       .set("first_cycles_negative", cv.envelope.first_cycles_negative);
   s.set("energy_cycles_J", cyc_energy).set("energy_total_cycles_J", total_energy)
       .set("energy_hysteretic_cycles_J", cyc_hyst).set("energy_hysteretic_total_J", total_hyst);
-  std::vector<edem::io::json_object> fl;
+  std::vector<edem_examples::json_object> fl;
   for (const auto& f : failures) {
-    edem::io::json_object j;
+    edem_examples::json_object j;
     j.set("order", f.order).set("kind", f.kind()).set("id", f.id).set("x_m", f.x).set("y_m", f.y)
         .set("time_s", f.time).set("displacement_mm", f.displacement * 1e3).set("load_kN", f.load * 1e-3);
     fl.push_back(j);
@@ -274,7 +274,7 @@ int run_wall(const options& o, const std::filesystem::path& out) {
     amps.push_back(st.amplitude);
     cycles.push_back(st.cycles);
   }
-  edem::io::json_object pr;
+  edem_examples::json_object pr;
   pr.set("name", o.protocol.name).set("amplitudes_m", amps).set("cycles", cycles)
       .set("rate_m_per_s", o.protocol.rate).set("final_push_m", o.protocol.final_push)
       .set("duration_s", history.duration())
@@ -287,7 +287,7 @@ int run_wall(const options& o, const std::filesystem::path& out) {
       .set("stable_dt_s", wall.stable_dt()).set("particles", wall.particle_count())
       .set("nails", wall.nails().size()).set("max_damping_drag_kN", max_drag * 1e-3)
       .set("samples", t.size());
-  edem::io::json_object par;
+  edem_examples::json_object par;
   par.set("width_m", p.width).set("height_m", p.height).set("cell_m", p.cell)
       .set("member_spacing_m", p.member_spacing).set("nail_spacing_m", p.nail_spacing)
       .set("nail_d3_m", p.nail_d3).set("damping_h", p.damping_h).set("rate_m_per_s", p.rate)
@@ -299,7 +299,7 @@ int run_wall(const options& o, const std::filesystem::path& out) {
   {
     std::vector<double> P_kN;
     for (const double v : P) P_kN.push_back(v * 1e-3);
-    edem::io::svg_plot plot("Shear wall, reversed cyclic loading (Japanese protocol)",
+    edem_examples::svg_plot plot("Shear wall, reversed cyclic loading (Japanese protocol)",
                             "shear deformation angle [rad]", "load [kN]");
     plot.add_series("simulation", ang, P_kN, {.colour = "#0072b2", .line_width = 1.0});
     std::vector<double> ex, ey;
@@ -318,7 +318,7 @@ int run_wall(const options& o, const std::filesystem::path& out) {
     if (cv.positive) plot.annotate(cv.positive->gamma_Pmax, cv.positive->Pmax * 1e-3, "Pmax+", "#d55e00");
     if (cv.negative) plot.annotate(-cv.negative->gamma_Pmax, -cv.negative->Pmax * 1e-3, "Pmax-", "#009e73");
     for (const auto& f : failures) plot.annotate(f.displacement / p.height, f.load * 1e-3, "", "#e69f00");
-    plot.set_legend(edem::io::legend_position::bottom_right);
+    plot.set_legend(edem_examples::legend_position::bottom_right);
     plot.save(out / "hysteresis.svg");
   }
 
@@ -352,7 +352,7 @@ int run(int argc, char** argv) {
   double nail_mm = p.nail_spacing * 1e3, rate_mm = p.rate * 1e3, record_mm = p.record_interval * 1e3;
   double final_inv = 15;
   int amplitudes = 7, cycles = 3, hysteresis = 1, checkpoint_every = 0;
-  edem::detail::cli cli("cyclic_wall",
+  edem_examples::cli cli("cyclic_wall",
                         "Plywood-sheathed shear wall under the Japanese reversed cyclic protocol:\n"
                         "hysteresis curve, first-cycle envelopes and characteristic values of\n"
                         "each side, energy per cycle, failure sequence.\n"

@@ -15,13 +15,13 @@
 //
 // Geometry: span 18 h with the loads at the third points (EN 408's four-point layout).
 // Output directory: --out DIR (default results/four_point_bending/).
-#include "example_main.hpp"
+#include <edem_examples/example_main.hpp>
 
-#include <edem/detail/cli.hpp>
+#include <edem_examples/cli.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
-#include <edem/io/json.hpp>
-#include <edem/io/svg.hpp>
+#include <edem_examples/json.hpp>
+#include <edem_examples/svg.hpp>
 #include <edem/specimens/four_point_bending.hpp>
 
 #include <chrono>
@@ -37,7 +37,7 @@ int run(int argc, char** argv) {
   specimen_params p;
   double E_GPa = 7.5, load_kN = 10.0, spacing_mm = 100.0, span_mm = 1800.0, a_mm = 600.0;
   double width_mm = 100.0, depth_mm = 100.0;
-  edem::detail::cli cli("four_point_bending",
+  edem_examples::cli cli("four_point_bending",
                         "Four-point bending of a timber member as a particle chain: converged\n"
                         "dynamic deflection vs Euler-Bernoulli, and the kb calibration (Ks = kb MOE).",
                         "results/four_point_bending");
@@ -72,7 +72,7 @@ int run(int argc, char** argv) {
       d_mm.push_back(main.history_deflection[k] * 1e3);
     }
     edem::io::write_csv_atomic(out / "history.csv", {"t_ms", "deflection_mm"}, {t_ms, d_mm});
-    edem::io::svg_plot plot("Four-point bending: mid-span deflection history", "time t [ms]",
+    edem_examples::svg_plot plot("Four-point bending: mid-span deflection history", "time t [ms]",
                             "mid-span deflection [mm]");
     plot.add_series("simulation (damped dynamics)", t_ms, d_mm);
     plot.add_hline(main.deflection_theory * 1e3, "Euler-Bernoulli", "#d55e00");
@@ -82,7 +82,7 @@ int run(int argc, char** argv) {
   // ----- 2. load levels
   const std::vector<double> fractions{0.25, 0.5, 0.75, 1.0};
   std::vector<double> lv_kN, lv_sim, lv_eb, lv_chain, lv_err;
-  std::vector<edem::io::json_object> levels;
+  std::vector<edem_examples::json_object> levels;
   for (const double f : fractions) {
     specimen_params q = p;
     q.load = f * p.load;
@@ -92,7 +92,7 @@ int run(int argc, char** argv) {
     lv_eb.push_back(r.deflection_theory * 1e3);
     lv_chain.push_back(r.deflection_chain * 1e3);
     lv_err.push_back(r.rel_error);
-    edem::io::json_object o;
+    edem_examples::json_object o;
     o.set("load_N", q.load).set("deflection_sim_mm", r.deflection * 1e3)
         .set("deflection_theory_mm", r.deflection_theory * 1e3).set("rel_error", r.rel_error)
         .set("converged", r.converged);
@@ -109,12 +109,12 @@ int run(int argc, char** argv) {
     std::vector<double> sim_x{0.0}, sim_y{0.0};
     sim_x.insert(sim_x.end(), lv_sim.begin(), lv_sim.end());
     sim_y.insert(sim_y.end(), lv_kN.begin(), lv_kN.end());
-    edem::io::svg_plot plot("Four-point bending: load vs mid-span deflection",
+    edem_examples::svg_plot plot("Four-point bending: load vs mid-span deflection",
                             "mid-span deflection [mm]", "total load P [kN]");
     plot.add_series("Euler-Bernoulli", eb_x, eb_y, {.colour = "#d55e00", .dashed = true});
     plot.add_series("simulation (converged)", sim_x, sim_y,
                     {.colour = "#0072b2", .line = false, .markers = true, .marker_radius = 4.0});
-    plot.set_legend(edem::io::legend_position::top_left);
+    plot.set_legend(edem_examples::legend_position::top_left);
     plot.save(out / "load_deflection.svg");
   }
 
@@ -147,21 +147,21 @@ int run(int argc, char** argv) {
     const std::vector<double> fy{cal.slope * kb_lo * 1e6, cal.slope * kb_hi * 1e6};
     const double target = 48.0 * main.inertia /
                           (p.shear_span * (3.0 * p.span * p.span - 4.0 * p.shear_span * p.shear_span));
-    edem::io::svg_plot plot("kb calibration: chain stiffness per unit MOE",
+    edem_examples::svg_plot plot("kb calibration: chain stiffness per unit MOE",
                             "kb = Ks / MOE [cm^3]", "(P / d) / MOE [1e-6 m]");
     plot.add_series("least squares P/d = slope kb MOE", fx, fy, {.colour = "#0072b2"});
     plot.add_series("simulations (3 MOE x 3 kb, all on one line)", x, y,
                     {.colour = "#000000", .line = false, .markers = true, .marker_radius = 4.0});
     plot.add_hline(target * 1e6, "Euler-Bernoulli stiffness", "#d55e00");
     plot.annotate(cal.kb * 1e6, target * 1e6, "fitted kb", "#009e73");
-    plot.set_legend(edem::io::legend_position::bottom_right);
+    plot.set_legend(edem_examples::legend_position::bottom_right);
     plot.save(out / "kb_fit.svg");
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
 
   // ----- summary
-  edem::io::json_object s;
+  edem_examples::json_object s;
   s.set("test", "four-point bending, span 18 h, loads at the third points (EN 408 layout)")
       .set("E_GPa", E_GPa)
       .set("width_m", p.width)

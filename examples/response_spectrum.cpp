@@ -16,14 +16,14 @@
 //   spectrum.svg   PSA [g] against period
 //   record.csv     time_s, accel_m_per_s2 (the record as used, after scaling)
 //   summary.json   record, sampling, PGA, damping, peak of the spectrum
-#include "example_main.hpp"
+#include <edem_examples/example_main.hpp>
 
 #include <edem/analysis/response_spectrum.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
 #include <edem/io/ground_motion.hpp>
-#include <edem/io/json.hpp>
-#include <edem/io/svg.hpp>
+#include <edem_examples/json.hpp>
+#include <edem_examples/svg.hpp>
 #include <edem/loading/ground_motion.hpp>
 #include <edem/loading/synthetic.hpp>
 
@@ -157,7 +157,7 @@ int run(int argc, char** argv) {
 
   const auto peak = std::max_element(sp.begin(), sp.end(),
                                      [](const auto& a, const auto& b) { return a.PSA < b.PSA; });
-  eio::json_object s;
+  edem_examples::json_object s;
   s.set("record", g.name).set("samples", g.time.size()).set("duration_s", ld::duration(g))
       .set("pga_m_per_s2", ld::pga(g)).set("pga_g", ld::pga(g) / ld::standard_gravity)
       .set("damping_ratio", zeta).set("periods", periods.size())
@@ -166,11 +166,11 @@ int run(int argc, char** argv) {
       .set("elapsed_s", elapsed);
   s.save(out / "summary.json");
 
-  eio::svg_plot plot("Response spectrum of " + g.name + " (damping " + std::to_string(zeta) + ")",
+  edem_examples::svg_plot plot("Response spectrum of " + g.name + " (damping " + std::to_string(zeta) + ")",
                      "period [s]", "pseudo-acceleration PSA [g]");
   plot.add_series("PSA", cols[0], cols[3], {.colour = "#0072b2"});
   plot.annotate(peak->period, peak->PSA / ld::standard_gravity, "peak", "#d55e00");
-  plot.set_legend(eio::legend_position::top_right);
+  plot.set_legend(edem_examples::legend_position::top_right);
   plot.save(out / "spectrum.svg");
 
   std::printf("response spectrum of %s: %zu samples, PGA %.3f g, damping %.3g, %zu periods in %.3f s\n",

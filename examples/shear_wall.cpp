@@ -35,14 +35,14 @@
 // failures.csv and wall.pvd are rewritten up to the checkpoint and continued, so a run killed
 // at any point and resumed gives the same files as an unbroken run (the model's state is
 // restored bit for bit, io/checkpoint.hpp; ctest demo.resume.shear_wall checks it).
-#include "example_main.hpp"
-#include "wall_run.hpp"
+#include <edem_examples/example_main.hpp>
+#include <edem_examples/wall_run.hpp>
 
-#include <edem/detail/cli.hpp>
+#include <edem_examples/cli.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
-#include <edem/io/json.hpp>
-#include <edem/io/svg.hpp>
+#include <edem_examples/json.hpp>
+#include <edem_examples/svg.hpp>
 #include <edem/specimens/shear_wall.hpp>
 
 #include <algorithm>
@@ -67,7 +67,7 @@ using edem::specimens::shear_wall_sample;
 void write_failures_svg(const shear_wall& w, const std::vector<shear_wall_failure>& failures,
                         const std::filesystem::path& file) {
   const auto& p = w.params();
-  edem::io::svg_canvas c(520.0, 1100.0);
+  edem_examples::svg_canvas c(520.0, 1100.0);
   c.set_title("Shear wall: nail failure order (" + std::to_string(failures.size()) + " of " +
               std::to_string(w.nails().size() + w.joints().size()) + " fasteners)");
   const double W = p.width, H = p.height;
@@ -93,7 +93,7 @@ void write_failures_svg(const shear_wall& w, const std::vector<shear_wall_failur
       c.marker(q[0], q[1], 4.0, {.stroke = "#000000", .fill = "#ffffff"});
     } else {
       const double t = n > 1 ? (order[k] - 1) / (n - 1) : 0.0;
-      c.marker(q[0], q[1], 7.0, {.stroke = "#000000", .fill = edem::io::colour_map(t)});
+      c.marker(q[0], q[1], 7.0, {.stroke = "#000000", .fill = edem_examples::colour_map(t)});
       const bool side = q[1] > 1e-9 && q[1] < H - 1e-9;  // on a column: label beside it
       const double dx = side ? (q[0] < W / 2 ? -0.04 : 0.04) : 0.0;
       const double dy = side ? -0.012 : (q[1] < H / 2 ? -0.06 : 0.04);
@@ -135,7 +135,7 @@ int run(int argc, char** argv) {
   int checkpoint_every = 0;
   std::string bearing = "embedment", tie_rod = "rod", load_at = "beam";
   double e90_mpa = p.bearing_e90 * 1e-6, rod_d_mm = p.tie_rod_diameter * 1e3;
-  edem::detail::cli cli("shear_wall",
+  edem_examples::cli cli("shear_wall",
                         "Plywood-sheathed shear wall (tie-rod set-up), monotonic loading:\n"
                         "load vs displacement, failure sequence, characteristic values.\n"
                         "--resume (a flag) continues a run from OUT/checkpoint.edem.",
@@ -248,9 +248,9 @@ int run(int argc, char** argv) {
 
   // ----- summary: the characteristic values on the actual shear deformation angle (the
   // paper's evaluation) at the top level, the same set on the apparent angle beside them
-  edem::io::json_object s;
+  edem_examples::json_object s;
   s.set("test", "plywood-sheathed shear wall, tie-rod set-up, monotonic loading (docs/method.md 6.3)");
-  const auto values = [&](edem::io::json_object& o, const edem::characteristic_values& c) {
+  const auto values = [&](edem_examples::json_object& o, const edem::characteristic_values& c) {
     o.set("Pmax_kN", c.Pmax * 1e-3)
         .set("d_Pmax_mm", c.d_Pmax * 1e3)
         .set("gamma_Pmax_rad", c.gamma_Pmax)
@@ -272,7 +272,7 @@ int run(int argc, char** argv) {
         .set("wall_ratio", c.wall_ratio)
         .set("cut_at_ultimate_angle", c.cut_at_ultimate_angle);
     // the construction of docs/method.md section 7.2, for plots (tools/plot_results.py)
-    edem::io::json_object k;
+    edem_examples::json_object k;
     k.set("d_01_mm", c.d_01 * 1e3).set("P_01_kN", 0.1 * c.Pmax * 1e-3)
         .set("d_04_mm", c.d_04 * 1e3).set("P_04_kN", 0.4 * c.Pmax * 1e-3)
         .set("d_09_mm", c.d_09 * 1e3).set("P_09_kN", 0.9 * c.Pmax * 1e-3)
@@ -298,7 +298,7 @@ int run(int argc, char** argv) {
   if (cv) values(s, *cv);
   else s.set("error", "characteristic values could not be evaluated: " + error);
   {
-    edem::io::json_object a;
+    edem_examples::json_object a;
     a.set("evaluated_on", edem::specimens::to_string(shear_angle::apparent));
     if (cv_apparent) values(a, *cv_apparent);
     else a.set("error", "characteristic values could not be evaluated: " + error_apparent);
@@ -310,7 +310,7 @@ int run(int argc, char** argv) {
     std::vector<double> carried(P.size());
     for (std::size_t k = 0; k < P.size(); ++k) carried[k] = P[k] - drag[k];
     const auto c = edem::specimens::evaluate_on_angle(recorded.actual_angle, carried, p);
-    edem::io::json_object dc;
+    edem_examples::json_object dc;
     dc.set("note", "characteristic values of (load - damping drag) on the actual angle: the wall without the drag")
         .set("Pmax_kN", c.Pmax * 1e-3).set("Py_kN", c.Py * 1e-3).set("Pu_kN", c.Pu * 1e-3)
         .set("Ds", c.Ds);
@@ -330,7 +330,7 @@ int run(int argc, char** argv) {
       rod = std::max(rod, q.tie_rod_left);
     }
     if (!rec.samples.empty()) rock_peak = rec.samples[at_peak].rocking;
-    edem::io::json_object r;
+    edem_examples::json_object r;
     r.set("rocking_at_Pmax_rad", rock_peak)
         .set("rocking_over_apparent_angle_at_Pmax",
              rec.samples.empty() || rec.samples[at_peak].angle == 0.0 ? 0.0 : rock_peak / rec.samples[at_peak].angle)
@@ -342,16 +342,16 @@ int run(int argc, char** argv) {
   s.set("n_failures", failures.size());
   if (!failures.empty()) {
     const auto& f = failures.front();
-    edem::io::json_object ff;
+    edem_examples::json_object ff;
     ff.set("kind", f.kind()).set("id", f.id).set("x_m", f.x).set("y_m", f.y)
         .set("time_s", f.time).set("displacement_mm", f.displacement * 1e3).set("load_kN", f.load * 1e-3);
     s.set("first_failure", ff);
   } else {
     s.set_null("first_failure");
   }
-  std::vector<edem::io::json_object> fl;
+  std::vector<edem_examples::json_object> fl;
   for (const auto& f : failures) {
-    edem::io::json_object o;
+    edem_examples::json_object o;
     o.set("order", f.order).set("kind", f.kind()).set("id", f.id)
         .set("x_m", f.x).set("y_m", f.y).set("time_s", f.time)
         .set("displacement_mm", f.displacement * 1e3).set("load_kN", f.load * 1e-3);
@@ -373,7 +373,7 @@ int run(int argc, char** argv) {
       .set("max_damping_drag_kN", max_drag * 1e-3)
       .set("final_load_kN", P.empty() ? 0.0 : P.back() * 1e-3)
       .set("final_displacement_mm", d.empty() ? 0.0 : d.back() * 1e3);
-  edem::io::json_object par;
+  edem_examples::json_object par;
   par.set("width_m", p.width).set("height_m", p.height).set("dimensions", "centre-lines")
       .set("member_width_m", p.member_width).set("member_depth_m", p.member_depth)
       .set("moe_Pa", p.moe).set("timber_density_kg_m3", p.timber_density)
@@ -406,7 +406,7 @@ int run(int argc, char** argv) {
   {
     std::vector<double> P_kN;
     for (const double v : P) P_kN.push_back(v * 1e-3);
-    edem::io::svg_plot plot("Shear wall: load vs shear deformation angle",
+    edem_examples::svg_plot plot("Shear wall: load vs shear deformation angle",
                             "shear deformation angle [rad]", "load [kN]");
     plot.add_series("actual angle (rocking removed)", recorded.actual_angle, P_kN, {.colour = "#0072b2"});
     plot.add_series("apparent angle", ang, P_kN, {.colour = "#999999", .dashed = true});
@@ -421,7 +421,7 @@ int run(int argc, char** argv) {
       plot.add_vline(c.gamma_u, "du", "#666666");
     }
     for (const auto& f : failures) plot.annotate(f.actual_angle, f.load * 1e-3, "", "#e69f00");
-    plot.set_legend(edem::io::legend_position::bottom_right);
+    plot.set_legend(edem_examples::legend_position::bottom_right);
     plot.save(out / "curve.svg");
   }
   write_failures_svg(wall, failures, out / "failures.svg");

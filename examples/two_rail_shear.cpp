@@ -16,13 +16,13 @@
 //      kg = 1 / slope (kg_fit.csv), compared with the lattice relation kg = t.
 //
 // Output directory: --out DIR (default results/two_rail_shear/).
-#include "example_main.hpp"
+#include <edem_examples/example_main.hpp>
 
-#include <edem/detail/cli.hpp>
+#include <edem_examples/cli.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
-#include <edem/io/json.hpp>
-#include <edem/io/svg.hpp>
+#include <edem_examples/json.hpp>
+#include <edem_examples/svg.hpp>
 #include <edem/specimens/two_rail_shear.hpp>
 
 #include <algorithm>
@@ -39,7 +39,7 @@ int run(int argc, char** argv) {
   specimen_params p;
   double G_GPa = 0.5, thickness_mm = 8.9, length_mm = 600.0, gap_mm = 150.0, cell_mm = 25.0;
   double strain_permille = 2.0;
-  edem::detail::cli cli("two_rail_shear",
+  edem_examples::cli cli("two_rail_shear",
                         "Two-rail shear test of a plywood panel lattice: simulated vs input shear\n"
                         "modulus, and the kg calibration (diagonal spring Kn = kg G).",
                         "results/two_rail_shear");
@@ -81,11 +81,11 @@ int run(int argc, char** argv) {
                               "tau_mid_MPa", "tau_nominal_MPa"},
                              {t_ms, u_mm, F_kN, gam_pm, tau_MPa, tau_nom_MPa});
   {
-    edem::io::svg_plot plot("Two-rail shear: shear strain history", "time t [ms]",
+    edem_examples::svg_plot plot("Two-rail shear: shear strain history", "time t [ms]",
                             "shear strain [1e-3]");
     plot.add_series("middle region (plane fit)", t_ms, gam_pm);
     plot.add_series("rails: u / gap", t_ms, gam_rail_pm, {.colour = "#666666", .dashed = true});
-    plot.set_legend(edem::io::legend_position::bottom_right);
+    plot.set_legend(edem_examples::legend_position::bottom_right);
     plot.save(out / "shear_history.svg");
   }
   edem::io::write_csv_atomic(out / "stress_strain.csv",
@@ -99,13 +99,13 @@ int run(int argc, char** argv) {
   {
     const double gmax = *std::max_element(gam_pm.begin(), gam_pm.end());
     const std::vector<double> tx{0.0, gmax}, ty{0.0, G * gmax * 1e-3 * 1e-6};
-    edem::io::svg_plot plot("Two-rail shear: shear stress vs shear strain (middle region)",
+    edem_examples::svg_plot plot("Two-rail shear: shear stress vs shear strain (middle region)",
                             "shear strain gamma [1e-3]", "shear stress tau [MPa]");
     plot.add_series("theory tau = G gamma", tx, ty, {.colour = "#d55e00", .line_width = 4.0});
     plot.add_series("simulation: tau in the middle", gam_pm, tau_MPa, {.colour = "#0072b2"});
     plot.add_series("simulation: nominal F / (L t)", gam_pm, tau_nom_MPa,
                     {.colour = "#009e73", .dashed = true});
-    plot.set_legend(edem::io::legend_position::top_left);
+    plot.set_legend(edem_examples::legend_position::top_left);
     plot.save(out / "stress_strain.svg");
   }
   {
@@ -118,7 +118,7 @@ int run(int argc, char** argv) {
       const auto o = pt.offset(n) + static_cast<std::size_t>(k);
       return pt.x0[o] + mag * (pt.x[o] - pt.x0[o]);
     };
-    edem::io::svg_canvas c(900.0, 420.0);
+    edem_examples::svg_canvas c(900.0, 420.0);
     c.set_title("Two-rail shear: deformed lattice (displacements x " +
                 std::to_string(static_cast<long>(mag)) + "), middle region in red");
     for (std::size_t s = 0; s < st.size(); ++s) {
@@ -150,7 +150,7 @@ int run(int argc, char** argv) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
 
   // ----- summary
-  edem::io::json_object s;
+  edem_examples::json_object s;
   s.set("test", "two-rail shear: bottom rail fixed, top rail pushed along the rails, "
                 "strain and stress read in the middle region")
       .set("G_GPa", G_GPa)

@@ -62,15 +62,15 @@
 // changed) loads it and continues: drift.csv, failures.csv and wall.pvd are rewritten up to
 // the checkpoint and continued, so a run killed at any point and resumed gives the same files
 // as an unbroken run (ctest demo.resume.wall_earthquake checks it).
-#include "example_main.hpp"
-#include "wall_run.hpp"
+#include <edem_examples/example_main.hpp>
+#include <edem_examples/wall_run.hpp>
 
-#include <edem/detail/cli.hpp>
+#include <edem_examples/cli.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
 #include <edem/io/ground_motion.hpp>
-#include <edem/io/json.hpp>
-#include <edem/io/svg.hpp>
+#include <edem_examples/json.hpp>
+#include <edem_examples/svg.hpp>
 #include <edem/laws/trilinear.hpp>
 #include <edem/loading/ground_motion.hpp>
 #include <edem/loading/synthetic.hpp>
@@ -168,7 +168,7 @@ int run(int argc, char** argv) {
   double cell_mm = p.cell * 1e3, spacing_mm = p.member_spacing * 1e3, nail_mm = p.nail_spacing * 1e3;
   p.damping_h = 0.00036;  // ~5 % of critical in the sway mode (see the file comment)
   int vtk_every = 100000, seed = 1, checkpoint_every = 0;
-  edem::detail::cli cli("wall_earthquake",
+  edem_examples::cli cli("wall_earthquake",
                         "Shear wall with a storey mass under a ground-motion record (relative\n"
                         "coordinates, uniform base excitation). Positional RECORD and\n"
                         "--format at2|knet|jma|plain, --units g|gal|m/s^2, --component ns|ew|ud\n"
@@ -300,7 +300,7 @@ int run(int argc, char** argv) {
     }
   if (nres > 0) residual /= static_cast<double>(nres);
 
-  eio::json_object s;
+  edem_examples::json_object s;
   s.set("test", "shear wall with storey mass under uniform base excitation (relative coordinates)");
   s.set("record", g.name).set("record_pga_g", ld::pga(g) / ld::standard_gravity)
       .set("record_duration_s", ld::duration(g)).set("quiet_s", quiet)
@@ -315,9 +315,9 @@ int run(int argc, char** argv) {
       .set("collapse_criterion", "peak drift angle >= " + std::to_string(collapse) +
                                      " rad (1/" + std::to_string(collapse_inv) + "), or every nail failed")
       .set("stopped_early_at_twice_collapse_angle", stopped);
-  std::vector<eio::json_object> fl;
+  std::vector<edem_examples::json_object> fl;
   for (const auto& f : failures) {
-    eio::json_object j;
+    edem_examples::json_object j;
     j.set("order", f.order).set("kind", f.kind()).set("id", f.id).set("x_m", f.x).set("y_m", f.y)
         .set("time_s", f.time);
     fl.push_back(j);
@@ -344,7 +344,7 @@ int run(int argc, char** argv) {
       ang.push_back(drift[k] / H);
       gs.push_back(gmax > 0 && dmax > 0 ? gacc[k] / gmax * dmax : 0.0);
     }
-    eio::svg_plot plot("Shear wall under ground motion: top drift angle", "time [s]", "drift angle [rad]");
+    edem_examples::svg_plot plot("Shear wall under ground motion: top drift angle", "time [s]", "drift angle [rad]");
     plot.add_series("ground acceleration (scaled to the plot)", t, gs, {.colour = "#bbbbbb", .line_width = 1.0});
     plot.add_series("drift angle", t, ang, {.colour = "#0072b2", .line_width = 1.5});
     for (const auto& f : failures) {
@@ -354,7 +354,7 @@ int run(int argc, char** argv) {
     }
     plot.add_hline(collapse, "collapse", "#d55e00");
     plot.add_hline(-collapse, "", "#d55e00");
-    plot.set_legend(eio::legend_position::bottom_right);
+    plot.set_legend(edem_examples::legend_position::bottom_right);
     plot.save(out / "drift.svg");
   }
   std::printf("wall earthquake: %llu steps, %.1f s wall-clock; peak drift %.1f mm (1/%.0f rad) at %.2f s, "

@@ -63,7 +63,7 @@
 //   ida.svg         the IDA curves (Sa(T1) against peak drift) beside the fitted fragility
 //   cases/          a file per finished case
 // Exit status 0, or 4 if a case failed (the others' results are kept and written).
-#include "example_main.hpp"
+#include <edem_examples/example_main.hpp>
 
 #include <edem/analysis/fragility.hpp>
 #include <edem/analysis/hunt_fill.hpp>
@@ -79,9 +79,9 @@
 #include <edem/version.hpp>
 // The examples' command line, JSON and SVG helpers: used only by parse(), write_fragility()
 // and write_figure() below.
-#include <edem/detail/cli.hpp>
-#include <edem/io/json.hpp>
-#include <edem/io/svg.hpp>
+#include <edem_examples/cli.hpp>
+#include <edem_examples/json.hpp>
+#include <edem_examples/svg.hpp>
 #if EDEM_EXAMPLE_WITH_MPI
 #include <edem/ensemble/mpi.hpp>
 #endif
@@ -346,7 +346,7 @@ bool parse(int argc, char** argv, options& o) {
   auto& w = o.wall;
   auto& h = o.hunt_options;
   h = {.first = 0.25, .step = 0.25, .step_increase = 0.125, .max_runs = 8, .tolerance = 0.1, .fill_tolerance = 0.25};
-  edem::detail::cli cli("wall_ida",
+  edem_examples::cli cli("wall_ida",
                         "Incremental dynamic analysis of the shear wall with a storey mass over a\n"
                         "record suite, and its collapse fragility. String options: --records DIR\n"
                         "--format at2|knet|jma|plain --units g|gal|m/s^2 --component ns|ew|ud (a\n"
@@ -699,8 +699,8 @@ void write_ida_csv(const std::filesystem::path& file, const std::vector<ida_poin
   eio::write_file_atomic(file, text);
 }
 
-eio::json_object fit_json(const fit_result& f) {
-  eio::json_object j;
+edem_examples::json_object fit_json(const fit_result& f) {
+  edem_examples::json_object j;
   j.set("im", f.im).set("method", f.method).set("records_or_runs", f.records).set("collapsed", f.collapsed);
   if (f.fit) {
     j.set("median", f.fit->median).set("dispersion", f.fit->dispersion).set("log_likelihood", f.fit->log_likelihood)
@@ -713,7 +713,7 @@ eio::json_object fit_json(const fit_result& f) {
 
 void write_fragility(const std::filesystem::path& file, const options& o, const std::optional<ens::row>& fv,
                      const std::vector<fit_result>& fits, std::size_t done, std::size_t total, double run_time) {
-  eio::json_object j;
+  edem_examples::json_object j;
   j.set("complete", done == total).set("cases_finished", done).set("cases", total);
   if (fv) {
     j.set("first_period_s", fv->number("period_s"));
@@ -732,7 +732,7 @@ void write_fragility(const std::filesystem::path& file, const options& o, const 
                                   " rad, or every nail failed")
       .set("scaling", o.hunt ? "hunt-and-fill on the target PGA" : "fixed grid of target PGAs");
   j.set("fragility", fit_json(fits[0]));
-  std::vector<eio::json_object> alt;
+  std::vector<edem_examples::json_object> alt;
   for (std::size_t k = 1; k < fits.size(); ++k) alt.push_back(fit_json(fits[k]));
   j.set("other_fits", alt);
   j.set("sum_of_case_run_times_s", run_time);
@@ -744,8 +744,8 @@ void write_figure(const std::filesystem::path& file, const std::vector<ida_point
                   const fit_result& fit, const fit_result& trials, bool sa, double collapse) {
   const std::size_t nr = s.records().size();
   const char* im = sa ? "Sa(T1, 5 %) [g]" : "PGA [g]";
-  eio::svg_plot curves("IDA curves, " + std::to_string(nr) + " records (flat: collapse)", "peak drift angle [rad]", im);
-  curves.set_legend(eio::legend_position::none);
+  edem_examples::svg_plot curves("IDA curves, " + std::to_string(nr) + " records (flat: collapse)", "peak drift angle [rad]", im);
+  curves.set_legend(edem_examples::legend_position::none);
   double xmax = collapse * 1.3, ymax = 0;  // ymax: the highest intensity drawn
   for (std::size_t r = 0; r < nr; ++r) {
     std::vector<std::pair<double, double>> up;  // (im, drift) up to the first collapse
@@ -779,7 +779,7 @@ void write_figure(const std::filesystem::path& file, const std::vector<ida_point
   curves.set_x_range(0, xmax);
   if (ymax > 0) curves.set_y_range(0, ymax * 1.05);
 
-  eio::svg_plot frag("Collapse fragility", im, "P(collapse)");
+  edem_examples::svg_plot frag("Collapse fragility", im, "P(collapse)");
   frag.set_y_range(0, 1);
   // to where the fitted curve is nearly 1 (2.5 dispersions above the median: P = 0.994)
   const double frag_max = 1.05 * std::max(ymax, fit.fit ? fit.fit->median * std::exp(2.5 * fit.fit->dispersion) : 0.0);
@@ -820,7 +820,7 @@ void write_figure(const std::filesystem::path& file, const std::vector<ida_point
   }
   frag.add_series("records' collapse capacities (bracket middles)", cx, cy,
                   {.colour = "#d55e00", .line = false, .markers = true, .marker_radius = 4});
-  frag.set_legend(eio::legend_position::bottom_right);
+  frag.set_legend(edem_examples::legend_position::bottom_right);
 
   // two plots side by side: each keeps its own coordinates inside a translated group
   const auto inner = [](std::string svg, const std::string& suffix) {

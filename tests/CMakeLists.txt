@@ -14,7 +14,9 @@ endforeach()
 
 add_executable(edem_tests main.cpp ${edem_test_sources})
 find_package(Threads REQUIRED)  # the ensemble runner's std::thread workers
-target_link_libraries(edem_tests PRIVATE edem::edem doctest::doctest Threads::Threads)
+# edem_examples_support: tests/examples_support/ tests the examples' own headers (JSON, SVG,
+# command line), which are not part of the library.
+target_link_libraries(edem_tests PRIVATE edem::edem edem_examples_support doctest::doctest Threads::Threads)
 if(EDEM_HAVE_OPENMP)
   target_link_libraries(edem_tests PRIVATE OpenMP::OpenMP_CXX)
 endif()

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "edem/io/json.hpp"
-#include "io_test_util.hpp"
+#include <edem_examples/json.hpp>
+#include "../io/io_test_util.hpp"
 
-using edem::io::json_object;
+using edem_examples::json_object;
 
 namespace {
 // Written as bytes so the test does not depend on the compiler's source charset.

@@ -3,7 +3,7 @@
 // offending argument.
 #include <doctest/doctest.h>
 
-#include <edem/detail/cli.hpp>
+#include <edem_examples/cli.hpp>
 
 #include <sstream>
 #include <stdexcept>
@@ -22,7 +22,7 @@ struct args {
   [[nodiscard]] const char* const* argv() const { return p.data(); }
 };
 
-void expect_error(edem::detail::cli& c, std::vector<std::string> a, const char* fragment) {
+void expect_error(edem_examples::cli& c, std::vector<std::string> a, const char* fragment) {
   args x(std::move(a));
   try {
     c.parse(x.argc(), x.argv());
@@ -38,7 +38,7 @@ void expect_error(edem::detail::cli& c, std::vector<std::string> a, const char* 
 TEST_CASE("cli: values, key=value, defaults and --out") {
   double E = 7.5, load = 10;
   int n = 3;
-  edem::detail::cli c("prog", "A test.", "results/prog");
+  edem_examples::cli c("prog", "A test.", "results/prog");
   c.option("E_GPa", E, "MOE [GPa]").option("load_kN", load, "load [kN]").option("n", n, "count");
   args a({"--E_GPa", "9", "--n=5", "--out", "/tmp/x"});
   CHECK(c.parse(a.argc(), a.argv()));
@@ -53,7 +53,7 @@ TEST_CASE("cli: values, key=value, defaults and --out") {
 
 TEST_CASE("cli: --help prints the options with their defaults") {
   double E = 7.5;
-  edem::detail::cli c("prog", "A test.", "results/prog");
+  edem_examples::cli c("prog", "A test.", "results/prog");
   c.option("E_GPa", E, "MOE [GPa]");
   std::ostringstream os;
   args a({"--E_GPa", "1", "--help"});
@@ -68,7 +68,7 @@ TEST_CASE("cli: --help prints the options with their defaults") {
 TEST_CASE("cli: errors name the offending argument") {
   double E = 7.5;
   int n = 1;
-  edem::detail::cli c("prog", "A test.", "out");
+  edem_examples::cli c("prog", "A test.", "out");
   c.option("E_GPa", E, "MOE").option("n", n, "count");
   expect_error(c, {"--E"}, "unknown option '--E'");
   expect_error(c, {"--spacing", "1"}, "unknown option '--spacing'");

@@ -17,13 +17,15 @@
 #include <utility>
 #include <vector>
 
-#include "edem/io/atomic_file.hpp"
-#include "edem/io/detail/format.hpp"
+#include <edem/io/atomic_file.hpp>
 
-/// Dependency-free SVG output: `svg_plot` for x-y line plots (load-slip curves and the
-/// like, good enough to put in a README) and `svg_canvas` for drawings in data
-/// coordinates with equal aspect ratio (wall outlines, nail positions).
-namespace edem::io {
+#include "edem_examples/format.hpp"
+
+/// Dependency-free SVG output for the examples (examples only, not part of the library):
+/// `svg_plot` for x-y line plots (load-slip curves and the like, good enough to put in a
+/// README) and `svg_canvas` for drawings in data coordinates with equal aspect ratio (wall
+/// outlines, nail positions).
+namespace edem_examples {
 
 // ---------------------------------------------------------------------------------------
 // Axis ticks
@@ -431,7 +433,7 @@ public:
         return out;
     }
 
-    void save(const std::filesystem::path& path) const { write_file_atomic(path, render()); }
+    void save(const std::filesystem::path& path) const { edem::io::write_file_atomic(path, render()); }
 
 private:
     struct series {
@@ -881,7 +883,7 @@ public:
         return out;
     }
 
-    void save(const std::filesystem::path& path) const { write_file_atomic(path, render()); }
+    void save(const std::filesystem::path& path) const { edem::io::write_file_atomic(path, render()); }
 
 private:
     enum class shape_kind { poly, circle, text };
@@ -986,4 +988,4 @@ private:
     std::vector<shape> shapes_;
 };
 
-}  // namespace edem::io
+}  // namespace edem_examples

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// What every example program shares (examples only, not part of the library): main()'s
-/// error handling and the one flag the shared option parser (detail/cli.hpp) cannot take.
+/// error handling and the one flag the shared option parser (cli.hpp) cannot take.
 
 #include <cstdio>
 #include <exception>
@@ -27,7 +27,7 @@ int guarded_main(const char* program, int argc, char** argv, Run run) {
 }
 
 /// Removes every `flag` (an option without a value, e.g. --resume) from argv; true if there
-/// was one. detail/cli.hpp takes valued options only.
+/// was one. cli.hpp takes valued options only.
 inline bool take_flag(int& argc, char** argv, std::string_view flag) {
   bool found = false;
   int k = 1;

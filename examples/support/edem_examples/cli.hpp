@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// A tiny command-line parser shared by the examples (not part of the library's API).
+/// A tiny command-line parser shared by the examples (examples only, not part of the library).
 ///
 ///     double E = 7.5;                                       // GPa
-///     edem::detail::cli cli("four_point_bending", "Four-point bending of a timber member.",
+///     edem_examples::cli cli("four_point_bending", "Four-point bending of a timber member.",
 ///                           "results/four_point_bending");
 ///     cli.option("E_GPa", E, "modulus of elasticity [GPa]");
 ///     if (!cli.parse(argc, argv)) return 0;                 // --help was printed
@@ -31,7 +31,7 @@
 #include <variant>
 #include <vector>
 
-namespace edem::detail {
+namespace edem_examples {
 
 class cli {
  public:
@@ -207,4 +207,4 @@ class cli {
   std::vector<entry> m_entries;
 };
 
-}  // namespace edem::detail
+}  // namespace edem_examples

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "edem/io/svg.hpp"
-#include "io_test_util.hpp"
+#include <edem_examples/svg.hpp>
+#include "../io/io_test_util.hpp"
 
-using edem::io::nice_ticks;
-using edem::io::svg_canvas;
-using edem::io::svg_plot;
+using edem_examples::nice_ticks;
+using edem_examples::svg_canvas;
+using edem_examples::svg_plot;
 using edem::io::test::count_occurrences;
 using edem::io::test::xml_structure_problem;
 
@@ -70,7 +70,7 @@ TEST_CASE("io: svg_plot renders a well-formed plot with series / annotation / re
     svg_plot p("Load-slip <nail & screw>", "slip [mm]", "F [kN]");
     const std::vector<double> u{0, 1, 2, 3, 4, 5};
     const std::vector<double> f{0, 2, 3.5, 4, 3.8, 3};
-    edem::io::series_style dots;
+    edem_examples::series_style dots;
     dots.markers = true;
     p.add_series("simulation", u, f, dots);
     p.add_series("test", std::vector<double>{0, 2.5, 5}, std::vector<double>{0, 3.6, 3.1});
@@ -150,7 +150,7 @@ TEST_CASE("io: svg_plot handles empty / single-point / flat and non-finite serie
 
 TEST_CASE("io: svg_plot fixed ranges / legend placement and validation") {
     svg_plot p;
-    p.set_x_range(0, 10).set_y_range(-1, 1).set_legend(edem::io::legend_position::none);
+    p.set_x_range(0, 10).set_y_range(-1, 1).set_legend(edem_examples::legend_position::none);
     p.add_series("s", std::vector<double>{0, 20}, std::vector<double>{0, 5});
     const std::string svg = p.render();
     CHECK(xml_structure_problem(svg, "svg").empty());
@@ -173,7 +173,7 @@ TEST_CASE("io: svg_plot save writes the rendered file") {
 }
 
 TEST_CASE("io: colour_map endpoints / interpolation and clamping") {
-    using edem::io::colour_map;
+    using edem_examples::colour_map;
     CHECK(colour_map(0.0) == "#440154");
     CHECK(colour_map(0.5) == "#21908d");
     CHECK(colour_map(1.0) == "#fde725");
@@ -185,7 +185,7 @@ TEST_CASE("io: colour_map endpoints / interpolation and clamping") {
 
 TEST_CASE("io: svg_canvas keeps equal aspect ratio") {
     svg_canvas c(720, 480, 20);
-    edem::io::shape_style grey;
+    edem_examples::shape_style grey;
     grey.fill = "#eeeeee";
     // 1 wide, 2 high: height limits the scale to 440/2 = 220 px per unit, centred horizontally.
     c.polygon(std::vector<double>{0, 1, 1, 0}, std::vector<double>{0, 0, 2, 2}, grey);
@@ -205,8 +205,8 @@ TEST_CASE("io: svg_canvas data circles / colour bar / view and validation") {
     c.line(0, 0, 10, 10);
     c.polyline(std::vector<double>{0, 5, 10}, std::vector<double>{0, 2, 0});
     for (int i = 0; i < 5; ++i) {
-        edem::io::shape_style s;
-        s.fill = edem::io::colour_map(i / 4.0);
+        edem_examples::shape_style s;
+        s.fill = edem_examples::colour_map(i / 4.0);
         s.stroke = "none";
         c.marker(i, 0.5, 3, s);
     }
@@ -222,7 +222,7 @@ TEST_CASE("io: svg_canvas data circles / colour bar / view and validation") {
     CHECK_THROWS_AS(c.line(0, nan_v, 1, 1), std::invalid_argument);
     CHECK_THROWS_AS(c.polygon(std::vector<double>{0, 1}, std::vector<double>{0}), std::invalid_argument);
     CHECK_THROWS_AS(c.circle(0, 0, -1), std::invalid_argument);
-    edem::io::text_style bad;
+    edem_examples::text_style bad;
     bad.anchor = "left";
     CHECK_THROWS_AS(c.text(0, 0, "x", bad), std::invalid_argument);
     CHECK_THROWS_AS(c.set_view(0, 0, 0, 1), std::invalid_argument);

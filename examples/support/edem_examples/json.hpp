@@ -15,12 +15,14 @@
 #include <variant>
 #include <vector>
 
-#include "edem/io/atomic_file.hpp"
-#include "edem/io/detail/format.hpp"
+#include <edem/io/atomic_file.hpp>
 
-/// A minimal JSON writer for result summaries. Only writing is supported: the library
-/// never needs to read JSON, and a writer alone stays small enough to check by eye.
-namespace edem::io {
+#include "edem_examples/format.hpp"
+
+/// A minimal JSON writer for the examples' result summaries (examples only, not part of the
+/// library). Only writing is supported: nothing here reads JSON, and a writer alone stays
+/// small enough to check by eye.
+namespace edem_examples {
 
 class json_object;
 
@@ -212,7 +214,7 @@ public:
 
     /// Writes dump(indent) plus a final newline atomically.
     void save(const std::filesystem::path& path, int indent = 2) const {
-        write_file_atomic(path, dump(indent) + "\n");
+        edem::io::write_file_atomic(path, dump(indent) + "\n");
     }
 
 private:
@@ -315,4 +317,4 @@ private:
     std::vector<std::pair<std::string, detail::json_value>> entries_;
 };
 
-}  // namespace edem::io
+}  // namespace edem_examples
