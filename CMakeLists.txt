@@ -28,6 +28,9 @@ option(EDEM_WARNINGS_AS_ERRORS "Add -Werror to edem's own tests, examples and be
 option(EDEM_BUILD_FUZZERS "Build edem's libFuzzer targets (clang only; see fuzz/)" OFF)
 option(EDEM_SOAK "Register the long soak run (minutes) as a ctest test labelled soak" OFF)
 option(EDEM_USE_MPI "Build examples/wall_ida with MPI (ensemble/mpi.hpp) when MPI is found" ON)
+# A project that pulls edem in with add_subdirectory() installs its own package, not edem's
+# headers: edem's install rules are on by default only when edem is the top-level project.
+option(EDEM_INSTALL "Install edem's headers, CMake package, documentation and licence" ${PROJECT_IS_TOP_LEVEL})
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -45,26 +48,30 @@ target_include_directories(edem INTERFACE
 target_link_libraries(edem INTERFACE Eigen3::Eigen)
 
 # ---------------------------------------------------------------- installation
-include(CMakePackageConfigHelpers)
-# Header-only: nothing architecture-specific, so the package goes under DATADIR.
-set(EDEM_INSTALL_CMAKEDIR "${CMAKE_INSTALL_DATADIR}/cmake/edem")
+if(EDEM_INSTALL)
+  include(CMakePackageConfigHelpers)
+  # Header-only: nothing architecture-specific, so the package goes under DATADIR.
+  set(EDEM_INSTALL_CMAKEDIR "${CMAKE_INSTALL_DATADIR}/cmake/edem")
 
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-# The documentation the headers' comments cite (docs/method.md, docs/architecture.md, ...).
-install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(TARGETS edem EXPORT edemTargets)
-install(EXPORT edemTargets NAMESPACE edem:: DESTINATION ${EDEM_INSTALL_CMAKEDIR})
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  # The documentation the headers' comments cite (docs/method.md, docs/architecture.md, ...)
+  # and the licence, which the MIT terms ask to ship with copies of the headers.
+  install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  install(TARGETS edem EXPORT edemTargets)
+  install(EXPORT edemTargets NAMESPACE edem:: DESTINATION ${EDEM_INSTALL_CMAKEDIR})
 
-configure_package_config_file(cmake/edemConfig.cmake.in
-  "${CMAKE_CURRENT_BINARY_DIR}/edemConfig.cmake"
-  INSTALL_DESTINATION ${EDEM_INSTALL_CMAKEDIR})
-write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/edemConfigVersion.cmake"
-  COMPATIBILITY SameMajorVersion
-  ARCH_INDEPENDENT)
-install(FILES
-  "${CMAKE_CURRENT_BINARY_DIR}/edemConfig.cmake"
-  "${CMAKE_CURRENT_BINARY_DIR}/edemConfigVersion.cmake"
-  DESTINATION ${EDEM_INSTALL_CMAKEDIR})
+  configure_package_config_file(cmake/edemConfig.cmake.in
+    "${CMAKE_CURRENT_BINARY_DIR}/edemConfig.cmake"
+    INSTALL_DESTINATION ${EDEM_INSTALL_CMAKEDIR})
+  write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/edemConfigVersion.cmake"
+    COMPATIBILITY SameMajorVersion
+    ARCH_INDEPENDENT)
+  install(FILES
+    "${CMAKE_CURRENT_BINARY_DIR}/edemConfig.cmake"
+    "${CMAKE_CURRENT_BINARY_DIR}/edemConfigVersion.cmake"
+    DESTINATION ${EDEM_INSTALL_CMAKEDIR})
+endif()
 
 # ---------------------------------------------------------------- our own targets
 if(EDEM_BUILD_TESTS OR EDEM_BUILD_EXAMPLES OR EDEM_BUILD_BENCHMARKS OR EDEM_BUILD_FUZZERS OR EDEM_SOAK)

@@ -57,24 +57,43 @@ set(edem_consumer_options
   "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
   "-DEigen3_DIR=${Eigen3_DIR}")
 
-add_test(NAME package.install
-  COMMAND ${CMAKE_COMMAND} --install "${PROJECT_BINARY_DIR}" --prefix "${edem_package_prefix}")
-set_tests_properties(package.install PROPERTIES
-  LABELS package
-  FIXTURES_SETUP edem_installed)
+# The installed package (only when edem installs: EDEM_INSTALL). The prefix is emptied first
+# so that a file a previous version installed cannot hide a missing one or pass for a stray.
+if(EDEM_INSTALL)
+  add_test(NAME package.clean_prefix COMMAND ${CMAKE_COMMAND} -E rm -rf "${edem_package_prefix}")
+  set_tests_properties(package.clean_prefix PROPERTIES
+    LABELS package
+    FIXTURES_SETUP edem_prefix_clean)
 
-add_test(NAME package.find_package
-  COMMAND ${CMAKE_CTEST_COMMAND}
-    --build-and-test
-      "${CMAKE_CURRENT_SOURCE_DIR}/package/find_package"
-      "${CMAKE_CURRENT_BINARY_DIR}/package/find_package"
-    --build-generator ${CMAKE_GENERATOR}
-    --build-makeprogram ${CMAKE_MAKE_PROGRAM}
-    --build-options ${edem_consumer_options} "-DCMAKE_PREFIX_PATH=${edem_package_prefix}"
-    --test-command edem_consumer)
-set_tests_properties(package.find_package PROPERTIES
-  LABELS package
-  FIXTURES_REQUIRED edem_installed)
+  add_test(NAME package.install
+    COMMAND ${CMAKE_COMMAND} --install "${PROJECT_BINARY_DIR}" --prefix "${edem_package_prefix}")
+  set_tests_properties(package.install PROPERTIES
+    LABELS package
+    FIXTURES_REQUIRED edem_prefix_clean
+    FIXTURES_SETUP edem_installed)
+
+  # The library's headers, docs/ and LICENSE are installed; the examples' own headers are not.
+  add_test(NAME package.installed_files
+    COMMAND ${CMAKE_COMMAND} "-DPREFIX=${edem_package_prefix}"
+            "-DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}" "-DDOCDIR=${CMAKE_INSTALL_DOCDIR}"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/package/check_installed.cmake")
+  set_tests_properties(package.installed_files PROPERTIES
+    LABELS package
+    FIXTURES_REQUIRED edem_installed)
+
+  add_test(NAME package.find_package
+    COMMAND ${CMAKE_CTEST_COMMAND}
+      --build-and-test
+        "${CMAKE_CURRENT_SOURCE_DIR}/package/find_package"
+        "${CMAKE_CURRENT_BINARY_DIR}/package/find_package"
+      --build-generator ${CMAKE_GENERATOR}
+      --build-makeprogram ${CMAKE_MAKE_PROGRAM}
+      --build-options ${edem_consumer_options} "-DCMAKE_PREFIX_PATH=${edem_package_prefix}"
+      --test-command edem_consumer)
+  set_tests_properties(package.find_package PROPERTIES
+    LABELS package
+    FIXTURES_REQUIRED edem_installed)
+endif()
 
 add_test(NAME package.add_subdirectory
   COMMAND ${CMAKE_CTEST_COMMAND}
