@@ -6,4 +6,5 @@
 #include "edem/io/checkpoint.hpp"
 #include "edem/io/csv.hpp"
 #include "edem/io/ground_motion.hpp"
+#include "edem/io/model_vtk.hpp"
 #include "edem/io/vtk.hpp"
