@@ -1,12 +1,21 @@
 # SPDX-License-Identifier: MIT
 # Each examples/<stem>.cpp is a program named <stem>; examples/common/ holds what they share
 # (headers for the examples only, not part of the library).
+# The examples' command lines (include/edem/detail/cli.hpp) are parsed by CLI11, header-only;
+# the library itself does not use it. Debian ships its CMake package (CLI11Config.cmake) in
+# libcli11-dev.
+find_package(CLI11 2.0 CONFIG)
+if(NOT CLI11_FOUND)
+  message(FATAL_ERROR "edem's examples need CLI11 (<CLI/CLI.hpp>, CLI11Config.cmake) for their "
+                      "command lines: install it (Debian: apt-get install libcli11-dev), point "
+                      "CMAKE_PREFIX_PATH at it, or configure with -DEDEM_BUILD_EXAMPLES=OFF")
+endif()
 file(GLOB edem_example_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 foreach(src IN LISTS edem_example_sources)
   get_filename_component(stem "${src}" NAME_WE)
   add_executable(${stem} "${src}")
   target_include_directories(${stem} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/common")
-  target_link_libraries(${stem} PRIVATE edem::edem)
+  target_link_libraries(${stem} PRIVATE edem::edem CLI11::CLI11)
   edem_target_warnings(${stem})
   edem_target_speed(${stem})
 endforeach()
@@ -23,6 +32,12 @@ if(TARGET wall_ida)
     target_link_libraries(wall_ida PRIVATE MPI::MPI_CXX)
     target_compile_definitions(wall_ida PRIVATE EDEM_EXAMPLE_WITH_MPI=1)
   endif()
+endif()
+
+# tests/specimens/test_cli.cpp (in edem_tests) checks detail/cli.hpp, hence CLI11 there too;
+# without the examples it compiles to nothing when <CLI/CLI.hpp> is not found.
+if(TARGET edem_tests)
+  target_link_libraries(edem_tests PRIVATE CLI11::CLI11)
 endif()
 
 # `demo`: the showcase the README's demo preset runs; the shear wall once it exists.
@@ -56,6 +71,27 @@ foreach(example IN ITEMS shear_wall cyclic_wall wall_earthquake)
     set_tests_properties(demo.resume.${example} PROPERTIES LABELS demo)
   endif()
 endforeach()
+
+# examples.refusals: bad options and files are refused (exit code 2) naming the option or
+# file and the value, before any --out folder is made; a completed run with undefined
+# characteristic values exits with 3; --resume on a finished run says so
+# (tests/robustness/refusals.cmake). Label examples: it runs in the test preset (seconds).
+set(_refusal_examples shear_wall cyclic_wall wall_earthquake response_spectrum wall_ida four_point_bending)
+set(_refusal_args "")
+set(_refusal_ok ON)
+foreach(example IN LISTS _refusal_examples)
+  if(NOT TARGET ${example})
+    set(_refusal_ok OFF)
+  endif()
+  string(TOUPPER ${example} _var)
+  list(APPEND _refusal_args -D${_var}=$<TARGET_FILE:${example}>)
+endforeach()
+if(_refusal_ok)
+  add_test(NAME examples.refusals
+    COMMAND ${CMAKE_COMMAND} ${_refusal_args} -DOUT=${PROJECT_BINARY_DIR}/results/refusals
+            -P ${PROJECT_SOURCE_DIR}/tests/robustness/refusals.cmake)
+  set_tests_properties(examples.refusals PROPERTIES LABELS examples TIMEOUT 300)
+endif()
 
 # tools/plot_results.py on the demo's and the resume checks' outputs (the figures users draw).
 # Needs a Python with matplotlib and pandas (Debian's python3-matplotlib python3-pandas are

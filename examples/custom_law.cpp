@@ -159,9 +159,8 @@ int run(int argc, char** argv) {
                         "A user nail law (Foschi's curve) from scratch: checked against its\n"
                         "formula, in a one-nail model, and in the paper's shear wall.",
                         "results/custom_law");
-  cli.option("max-disp-mm", max_disp_mm, "drive of the wall's loading point [mm]");
+  cli.option("max-disp-mm", max_disp_mm, "drive of the wall's loading point [mm]", edem::detail::cli::greater(0));
   if (!cli.parse(argc, argv)) return 0;
-  edem::detail::require_positive("option --max-disp-mm [mm]", max_disp_mm);
   const auto law = cn50_foschi();
   foschi_nail::validate(law);
   static_assert(edem::Law<foschi_nail, double> && edem::LawWithEnergy<foschi_nail, double>);

@@ -21,7 +21,13 @@
 // --cycles N (per amplitude), --final-angle-inv N (push to 1/N rad, 0: none); the wall
 // --hysteresis 1|0, --h (particle damping), --d3-mm, --cell-mm, --spacing-mm,
 // --nail-spacing-mm (larger values: a quick, coarse wall); --record-mm (drive between curve
-// samples); --checkpoint-every N and --resume (below); --out DIR.
+// samples); --checkpoint-every N and --resume (below); --out DIR. Each numeric option has its
+// range (--help); refused before anything is written (exit code 2): a value out of range, a
+// protocol reaching its largest amplitude in fewer than 1000 steps, and an --h whose
+// particle-damping drag, estimated from h, the particles' masses and stiffnesses and the
+// drive rate (examples/common/wall_run.hpp), exceeds 10 % of the default wall's Pmax
+// (11.5 kN). Exit codes: 0; 2; 3 when neither side has characteristic values on the actual
+// angle (a run too short to find them); 1 other errors.
 //
 // Writes to --out DIR (default results/cyclic_wall/):
 //   curve.csv      time_s, drive_mm, displacement_mm, angle_rad, load_kN, drag_kN,
@@ -121,8 +127,23 @@ int run_wall(const options& o, const std::filesystem::path& out) {
   const auto clock0 = std::chrono::steady_clock::now();
   const edem_examples::checkpointing ckpt(out, o.checkpoint_every, o.resume,
                                           "edem examples/cyclic_wall run record v2", o.settings);
+  // everything is checked before OUT is created
   Wall wall(p);
   const std::uint64_t total = wall.total_steps();
+  if (!ckpt.check_resume()) {
+    std::printf("cyclic_wall: %s\n", ckpt.finished_message().c_str());
+    return edem_examples::exit_ok;
+  }
+  {
+    // the steps to the largest amplitude of the protocol at the drive speed
+    double peak = 0;
+    for (const auto& st : o.protocol.steps) peak = std::max(peak, st.amplitude);
+    peak = std::max(peak, o.protocol.final_push);
+    edem_examples::require_enough_steps(p.rate * 1e3,
+                                        static_cast<std::uint64_t>(peak / p.rate / wall.dt()), wall.dt());
+  }
+  edem_examples::require_small_drag(wall, p.damping_h, p.rate * 1e3);
+  edem::io::ensure_directory(out);
   run_record rec;
   if (ckpt.resuming()) {
     ckpt.resume(wall.model(), rec);
@@ -342,42 +363,48 @@ int run_wall(const options& o, const std::filesystem::path& out) {
   show("negative", cv_apparent.negative, cv_apparent.negative_error);
   std::printf("  wrote %s/{curve.csv, cycles.csv, failures.csv, envelope.csv, summary.json, hysteresis.svg}\n",
               out.string().c_str());
-  return 0;
+  ckpt.mark_finished(wall.model());
+  // exit code 3: neither side has characteristic values on the actual angle (too short a run)
+  return cv.positive || cv.negative ? edem_examples::exit_ok : edem_examples::exit_undefined;
 }
 
 int run(int argc, char** argv) {
-  const bool resume = edem_examples::take_flag(argc, argv, "--resume");
+  bool resume = false;
   shear_wall_params p;
   double d3_mm = p.nail_d3 * 1e3, cell_mm = p.cell * 1e3, spacing_mm = p.member_spacing * 1e3;
   double nail_mm = p.nail_spacing * 1e3, rate_mm = p.rate * 1e3, record_mm = p.record_interval * 1e3;
   double final_inv = 15;
   int amplitudes = 7, cycles = 3, hysteresis = 1, checkpoint_every = 0;
-  edem::detail::cli cli("cyclic_wall",
-                        "Plywood-sheathed shear wall under the Japanese reversed cyclic protocol:\n"
-                        "hysteresis curve, first-cycle envelopes and characteristic values of\n"
-                        "each side, energy per cycle, failure sequence.\n"
-                        "--resume (a flag) continues a run from OUT/checkpoint.edem.",
-                        "results/cyclic_wall");
-  cli.option("rate-mm-per-s", rate_mm, "drive speed of the loading point [mm/s]")
-      .option("amplitudes", amplitudes, "number of amplitude steps kept, 1..7 (1/450 .. 1/50 rad)")
-      .option("cycles", cycles, "cycles per amplitude")
-      .option("final-angle-inv", final_inv, "final push to 1/N rad (0: no push)")
-      .option("hysteresis", hysteresis, "1: slip_pinching nails, 0: trilinear (no hysteresis)")
-      .option("h", p.damping_h, "particle viscous damping factor h [-]")
-      .option("d3-mm", d3_mm, "CN50 nail fracture slip D3 [mm]")
-      .option("cell-mm", cell_mm, "panel lattice cell size (largest side) [mm]")
-      .option("spacing-mm", spacing_mm, "frame particle spacing (largest) [mm]")
-      .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]")
-      .option("record-mm", record_mm, "drive between curve samples [mm]")
+  using edem::detail::cli;
+  cli cli("cyclic_wall",
+          "Plywood-sheathed shear wall under the Japanese reversed cyclic protocol:\n"
+          "hysteresis curve, first-cycle envelopes and characteristic values of\n"
+          "each side, energy per cycle, failure sequence.",
+          "results/cyclic_wall");
+  cli.option("rate-mm-per-s", rate_mm, "drive speed of the loading point [mm/s]", cli::greater(0))
+      .option("amplitudes", amplitudes, "number of amplitude steps kept, 1..7 (1/450 .. 1/50 rad)", cli::within(1, 7))
+      .option("cycles", cycles, "cycles per amplitude (0: the push only)", cli::at_least(0))
+      .option("final-angle-inv", final_inv, "final push to 1/N rad (0: no push)", cli::at_least(0))
+      .option("hysteresis", hysteresis, "1: slip_pinching nails, 0: trilinear (no hysteresis)", cli::within(0, 1))
+      .option("h", p.damping_h, "particle viscous damping factor h [-]",
+              cli::within(0, 1).because("h = 1 is critical damping of a particle on its own springs"))
+      .option("d3-mm", d3_mm, "CN50 nail fracture slip D3 [mm]", cli::greater(0))
+      .option("cell-mm", cell_mm, "panel lattice cell size (largest side) [mm]", cli::greater(0))
+      .option("spacing-mm", spacing_mm, "frame particle spacing (largest) [mm]", cli::greater(0))
+      .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]", cli::greater(0))
+      .option("record-mm", record_mm, "drive between curve samples [mm]", cli::greater(0))
       .option("checkpoint-every", checkpoint_every,
-              "save the run's state to OUT/checkpoint.edem every N steps (0: never)");
+              "save the run's state to OUT/checkpoint.edem every N steps (0: never)", cli::at_least(0))
+      .flag("resume", resume, "continue the run in OUT from OUT/checkpoint.edem (same options)")
+      .epilog("Refused before the run (exit code 2): --final-angle-inv between 0 and 1, a protocol whose\n"
+              "largest amplitude is reached in fewer than 1000 steps (--rate-mm-per-s too high), and an\n"
+              "--h whose particle-damping drag, estimated from h, the masses and stiffnesses and the\n"
+              "drive rate, exceeds 10 % of the default wall's Pmax (11.5 kN); at the defaults it is\n"
+              "about 1 % (examples/common/wall_run.hpp).\n");
   if (!cli.parse(argc, argv)) return 0;
-  if (amplitudes < 1 || amplitudes > 7)
-    throw std::invalid_argument("option '--amplitudes': expected 1..7, got " + std::to_string(amplitudes));
   if (!(final_inv == 0 || final_inv >= 1))
-    throw std::invalid_argument("option '--final-angle-inv': expected 0 or >= 1");
-  if (hysteresis != 0 && hysteresis != 1)
-    throw std::invalid_argument("option '--hysteresis': expected 0 or 1");
+    throw std::invalid_argument("--final-angle-inv: " + cli::show(final_inv) +
+                                " is out of range: expected 0 (no push) or >= 1 (a push to at most 1 rad)");
   p.nail_d3 = d3_mm * 1e-3;
   p.cell = cell_mm * 1e-3;
   p.member_spacing = spacing_mm * 1e-3;
@@ -405,7 +432,6 @@ int run(int argc, char** argv) {
   o.resume = resume;
 
   const auto out = cli.out();
-  edem::io::ensure_directory(out);
   if (o.hysteresis)
     return run_wall<edem::specimens::basic_shear_wall<edem::trilinear_with<edem::slip_pinching>>>(o, out);
   return run_wall<edem::specimens::shear_wall>(o, out);

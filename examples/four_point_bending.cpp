@@ -26,6 +26,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,20 +38,26 @@ int run(int argc, char** argv) {
   specimen_params p;
   double E_GPa = 7.5, load_kN = 10.0, spacing_mm = 100.0, span_mm = 1800.0, a_mm = 600.0;
   double width_mm = 100.0, depth_mm = 100.0;
-  edem::detail::cli cli("four_point_bending",
+  using edem::detail::cli;
+  cli cli("four_point_bending",
                         "Four-point bending of a timber member as a particle chain: converged\n"
                         "dynamic deflection vs Euler-Bernoulli, and the kb calibration (Ks = kb MOE).",
                         "results/four_point_bending");
-  cli.option("E_GPa", E_GPa, "modulus of elasticity MOE [GPa]")
-      .option("load_kN", load_kN, "total load P, P/2 at each load point [kN]")
-      .option("spacing_mm", spacing_mm, "largest particle spacing [mm]")
-      .option("span_mm", span_mm, "span l between the supports [mm]")
-      .option("a_mm", a_mm, "distance a from a support to its load point [mm]")
-      .option("width_mm", width_mm, "section width b [mm]")
-      .option("depth_mm", depth_mm, "section depth h [mm]")
-      .option("zeta", p.zeta, "damping ratio of the first bending mode [-]")
-      .option("density", p.density, "density [kg/m^3]");
+  cli.option("E_GPa", E_GPa, "modulus of elasticity MOE [GPa]", cli::greater(0))
+      .option("load_kN", load_kN, "total load P, P/2 at each load point [kN]", cli::greater(0))
+      .option("spacing_mm", spacing_mm, "largest particle spacing [mm]", cli::greater(0))
+      .option("span_mm", span_mm, "span l between the supports [mm]", cli::greater(0))
+      .option("a_mm", a_mm, "distance a from a support to its load point [mm]", cli::greater(0))
+      .option("width_mm", width_mm, "section width b [mm]", cli::greater(0))
+      .option("depth_mm", depth_mm, "section depth h [mm]", cli::greater(0))
+      .option("zeta", p.zeta, "damping ratio of the first bending mode [-]",
+              cli::below(0, 1).because("the run converges by under-damped decay"))
+      .option("density", p.density, "density [kg/m^3]", cli::greater(0))
+      .epilog("Refused (exit code 2): a load point outside the span's first half (--a_mm >= --span_mm / 2).\n");
   if (!cli.parse(argc, argv)) return 0;
+  if (!(a_mm < 0.5 * span_mm))
+    throw std::invalid_argument("--a_mm: " + cli::show(a_mm) + " is out of range: expected < span_mm / 2 = " +
+                                cli::show(0.5 * span_mm) + " [mm] (both load points between the supports)");
   p.moe = E_GPa * 1e9;
   p.load = load_kN * 1e3;
   p.spacing = spacing_mm * 1e-3;

@@ -19,6 +19,7 @@
 #include "example_main.hpp"
 
 #include <edem/analysis/response_spectrum.hpp>
+#include <edem/detail/cli.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
 #include <edem/io/ground_motion.hpp>
@@ -45,38 +46,19 @@ namespace {
 namespace ld = edem::loading;
 namespace eio = edem::io;
 
-const char* usage =
-    "usage: response_spectrum [RECORD] [--format at2|knet|jma|plain] [--units g|gal|m/s^2]\n"
-    "                         [--component ns|ew|ud] [--damping ZETA] [--periods T1,T2,...]\n"
-    "                         [--pga-g PGA] [--out DIR]\n\n"
-    "Elastic response spectrum (peak relative displacement D, pseudo-velocity PSV = w D,\n"
-    "pseudo-acceleration PSA = w^2 D) of a ground-motion record, by the Nigam-Jennings\n"
-    "recurrence. Without RECORD: a synthetic filtered-noise record (seed 1, PGA 0.3 g, 20 s).\n\n"
-    "  --format F      at2 (PEER NGA), knet (K-NET/KiK-net ASCII), jma (JMA CSV), plain\n"
-    "                  (time, accel columns; optional header line); required with RECORD\n"
-    "  --units U       g, gal or m/s^2 (default: at2 g, jma its header, knet gal; plain: required)\n"
-    "  --component C   JMA component ns, ew or ud (default ns)\n"
-    "  --damping Z     damping ratio in [0, 1) (default 0.05)\n"
-    "  --periods LIST  comma-separated periods [s] >= 0 (default 0 and 100 log-spaced 0.02..5 s)\n"
-    "  --pga-g A       scale the record to this PGA [g] first\n"
-    "  --out DIR       output directory (default results/response_spectrum)\n"
-    "  --help          print this help\n";
-
-double parse_double(std::string_view opt, const std::string& s) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
-    throw std::invalid_argument("option '" + std::string(opt) + "': '" + s + "' is not a finite number");
-  return v;
-}
-
+/// The --periods list: comma-separated periods [s] >= 0, each named as typed when refused.
 std::vector<double> parse_list(const std::string& s) {
   std::vector<double> out;
   std::size_t i = 0;
   for (;;) {
     const auto j = s.find(',', i);
-    out.push_back(parse_double("--periods", s.substr(i, j == std::string::npos ? std::string::npos : j - i)));
+    const std::string part = s.substr(i, j == std::string::npos ? std::string::npos : j - i);
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(part.c_str(), &end);
+    if (part.empty() || end != part.c_str() + part.size() || errno == ERANGE || !std::isfinite(v) || v < 0)
+      throw std::invalid_argument("--periods: '" + part + "' (in '" + s + "') is not a period >= 0 [s]");
+    out.push_back(v);
     if (j == std::string::npos) break;
     i = j + 1;
   }
@@ -88,46 +70,42 @@ int run(int argc, char** argv) {
   std::optional<eio::record_format> format;
   std::optional<ld::accel_unit> unit;
   eio::jma_component component = eio::jma_component::ns;
-  double zeta = 0.05;
+  double zeta = 0.05, pga_value = 1.0;
   std::optional<double> pga_g;
   std::vector<double> periods;
-  std::filesystem::path out = "results/response_spectrum";
-  for (int k = 1; k < argc; ++k) {
-    std::string a = argv[k];
-    if (a == "--help" || a == "-h") {
-      std::fputs(usage, stdout);
-      return 0;
-    }
-    if (a.rfind("--", 0) != 0) {
-      if (record) throw std::invalid_argument("a second record '" + a + "': expected one RECORD");
-      record = a;
-      continue;
-    }
-    std::string value;
-    if (const auto eq = a.find('='); eq != std::string::npos) {
-      value = a.substr(eq + 1);
-      a = a.substr(0, eq);
-    } else {
-      if (k + 1 >= argc) throw std::invalid_argument("option '" + a + "' needs a value");
-      value = argv[++k];
-    }
-    if (a == "--format") format = eio::parse_record_format(value);
-    else if (a == "--units") unit = ld::parse_accel_unit(value);
-    else if (a == "--component") {
-      if (value == "ns" || value == "NS") component = eio::jma_component::ns;
-      else if (value == "ew" || value == "EW") component = eio::jma_component::ew;
-      else if (value == "ud" || value == "UD") component = eio::jma_component::ud;
-      else throw std::invalid_argument("option '--component': '" + value + "': expected ns, ew or ud");
-    } else if (a == "--damping") zeta = parse_double(a, value);
-    else if (a == "--periods") periods = parse_list(value);
-    else if (a == "--pga-g") pga_g = parse_double(a, value);
-    else if (a == "--out") {
-      if (value.empty()) throw std::invalid_argument("option '--out' needs a directory");
-      out = value;
-    } else {
-      throw std::invalid_argument("unknown option '" + a + "' (see --help)");
-    }
+  std::string record_text, format_text, unit_text, component_text = "ns", periods_text;
+  using edem::detail::cli;
+  cli cli("response_spectrum",
+          "Elastic response spectrum (peak relative displacement D, pseudo-velocity PSV = w D,\n"
+          "pseudo-acceleration PSA = w^2 D) of a ground-motion record, by the Nigam-Jennings\n"
+          "recurrence. Without RECORD: a synthetic filtered-noise record (seed 1, PGA 0.3 g, 20 s).",
+          "results/response_spectrum");
+  cli.positional("RECORD", record_text, "ground-motion record file (default: the synthetic record)")
+      .text("format", format_text,
+            "at2 (PEER NGA), knet (K-NET/KiK-net ASCII), jma (JMA CSV), plain (time, accel columns; "
+            "optional header line); required with RECORD", "FORMAT")
+      .text("units", unit_text, "g, gal or m/s^2 (default: at2 g, jma its header, knet gal; plain: required)", "UNIT")
+      .text("component", component_text, "JMA component ns, ew or ud", "ns|ew|ud")
+      .option("damping", zeta, "damping ratio [-]",
+              cli::below(0, 1).because("the recurrence is for under-damped oscillators"))
+      .text("periods", periods_text, "comma-separated periods [s] >= 0 (default 0 and 100 log-spaced 0.02..5 s)",
+            "T1,T2,...")
+      .option("pga-g", pga_value, "scale the record to this PGA [g] first (not given: as read)", cli::greater(0))
+      .epilog("A RECORD that is not a readable file of its --format is refused naming it (exit code 2).\n");
+  if (!cli.parse(argc, argv)) return 0;
+  const auto out = cli.out();
+  if (!record_text.empty()) record = record_text;
+  if (cli.given("format")) format = edem_examples::parse_word("--format", format_text, eio::parse_record_format);
+  if (cli.given("units")) unit = edem_examples::parse_word("--units", unit_text, ld::parse_accel_unit);
+  if (cli.given("component")) {
+    const std::string& value = component_text;
+    if (value == "ns" || value == "NS") component = eio::jma_component::ns;
+    else if (value == "ew" || value == "EW") component = eio::jma_component::ew;
+    else if (value == "ud" || value == "UD") component = eio::jma_component::ud;
+    else throw std::invalid_argument("--component: '" + value + "' is not one of ns|ew|ud");
   }
+  if (cli.given("periods")) periods = parse_list(periods_text);
+  if (cli.given("pga-g")) pga_g = pga_value;
   if (periods.empty()) {
     periods.push_back(0.0);
     for (int k = 0; k < 100; ++k) periods.push_back(0.02 * std::pow(5.0 / 0.02, k / 99.0));
@@ -135,7 +113,8 @@ int run(int argc, char** argv) {
   ld::ground_motion g;
   if (record) {
     if (!format) throw std::invalid_argument("a RECORD needs --format (at2, knet, jma or plain)");
-    g = eio::read_ground_motion(*record, *format, unit, component);
+    g = edem_examples::read_input("RECORD", *record,
+                                  [&] { return eio::read_ground_motion(*record, *format, unit, component); });
   } else {
     g = ld::filtered_noise(0.3 * ld::standard_gravity, 20.0, 0.01, 1);
   }

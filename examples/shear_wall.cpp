@@ -13,7 +13,14 @@
 // --load-at (beam | column-top), --cell-mm, --spacing-mm, --nail-spacing-mm (the wall's
 // discretisation: larger values give a quick, coarse wall), --max-disp-mm, --rate-mm-per-s
 // (the drive), --vtk-every N (0: no snapshots), --checkpoint-every N and --resume (below),
-// --out DIR.
+// --out DIR. Each numeric option has its range (--help); refused before anything is
+// written (exit code 2): a value out of range, a drive to --max-disp-mm in fewer than 1000
+// steps, and an --h whose particle-damping drag, estimated from h, the particles' masses and
+// stiffnesses and the drive rate (examples/common/wall_run.hpp), exceeds 10 % of the
+// default wall's Pmax (11.5 kN; at the defaults the estimate is 0.153 kN, the run's steady
+// drag 0.151 kN). Exit codes: 0, 2,
+// 3 if the characteristic values are undefined (a drive too short to find them), 1 other
+// errors.
 //
 // Writes to --out DIR (default results/shear_wall/):
 //   curve.csv     time_s, displacement_mm, angle_rad, load_kN, drag_kN, left_foot_v_mm,
@@ -126,7 +133,7 @@ struct run_record {
 };
 
 int run(int argc, char** argv) {
-  const bool resume = edem_examples::take_flag(argc, argv, "--resume");
+  bool resume = false;
   shear_wall_params p;
   double d3_mm = p.nail_d3 * 1e3, cell_mm = p.cell * 1e3, spacing_mm = p.member_spacing * 1e3;
   double nail_mm = p.nail_spacing * 1e3, max_disp_mm = p.max_displacement * 1e3;
@@ -135,29 +142,35 @@ int run(int argc, char** argv) {
   int checkpoint_every = 0;
   std::string bearing = "embedment", tie_rod = "rod", load_at = "beam";
   double e90_mpa = p.bearing_e90 * 1e-6, rod_d_mm = p.tie_rod_diameter * 1e3;
-  edem::detail::cli cli("shear_wall",
-                        "Plywood-sheathed shear wall (tie-rod set-up), monotonic loading:\n"
-                        "load vs displacement, failure sequence, characteristic values.\n"
-                        "--resume (a flag) continues a run from OUT/checkpoint.edem.",
-                        "results/shear_wall");
-  cli.option("d3-mm", d3_mm, "CN50 nail fracture slip D3 [mm] (assumption, see params/paper.hpp)")
-      .option("h", p.damping_h, "particle viscous damping factor h [-]")
+  using edem::detail::cli;
+  cli cli("shear_wall",
+          "Plywood-sheathed shear wall (tie-rod set-up), monotonic loading:\n"
+          "load vs displacement, failure sequence, characteristic values.",
+          "results/shear_wall");
+  cli.option("d3-mm", d3_mm, "CN50 nail fracture slip D3 [mm] (assumption, see params/paper.hpp)", cli::greater(0))
+      .option("h", p.damping_h, "particle viscous damping factor h [-]",
+              cli::within(0, 1).because("h = 1 is critical damping of a particle on its own springs"))
       .option("bearing", bearing, "column-end bearing: from the timber, or Table 2's compression side",
               {"embedment", "table2"})
-      .option("bearing-e90-mpa", e90_mpa, "E90 of sill and beam for the embedment bearing [MPa]")
+      .option("bearing-e90-mpa", e90_mpa, "E90 of sill and beam for the embedment bearing [MPa]", cli::greater(0))
       .option("tie-rod", tie_rod, "uplift restraint of A: pinned rod, or roller at fixed height",
               {"rod", "roller"})
-      .option("tie-rod-diameter-mm", rod_d_mm, "steel tie-rod diameter [mm]")
+      .option("tie-rod-diameter-mm", rod_d_mm, "steel tie-rod diameter [mm]", cli::greater(0))
       .option("load-at", load_at, "particle of the top-left corner that is loaded and held",
               {"beam", "column-top"})
-      .option("cell-mm", cell_mm, "panel lattice cell size (largest side) [mm]")
-      .option("spacing-mm", spacing_mm, "frame particle spacing (largest) [mm]")
-      .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]")
-      .option("max-disp-mm", max_disp_mm, "drive of the loading point [mm]")
-      .option("rate-mm-per-s", rate_mm, "drive speed [mm/s]")
-      .option("vtk-every", vtk_every, "VTK snapshot every N steps (0: none)")
+      .option("cell-mm", cell_mm, "panel lattice cell size (largest side) [mm]", cli::greater(0))
+      .option("spacing-mm", spacing_mm, "frame particle spacing (largest) [mm]", cli::greater(0))
+      .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]", cli::greater(0))
+      .option("max-disp-mm", max_disp_mm, "drive of the loading point [mm]", cli::greater(0))
+      .option("rate-mm-per-s", rate_mm, "drive speed [mm/s]", cli::greater(0))
+      .option("vtk-every", vtk_every, "VTK snapshot every N steps (0: none)", cli::at_least(0))
       .option("checkpoint-every", checkpoint_every,
-              "save the run's state to OUT/checkpoint.edem every N steps (0: never)");
+              "save the run's state to OUT/checkpoint.edem every N steps (0: never)", cli::at_least(0))
+      .flag("resume", resume, "continue the run in OUT from OUT/checkpoint.edem (same options)")
+      .epilog("Refused before the run (exit code 2): a drive reaching --max-disp-mm in fewer than 1000\n"
+              "steps (--rate-mm-per-s too high), and an --h whose particle-damping drag, estimated\n"
+              "from h, the masses and stiffnesses and the drive rate, exceeds 10 % of the default\n"
+              "wall's Pmax (11.5 kN); at the defaults it is 0.15 kN (examples/common/wall_run.hpp).\n");
   if (!cli.parse(argc, argv)) return 0;
   p.nail_d3 = d3_mm * 1e-3;
   p.cell = cell_mm * 1e-3;
@@ -172,7 +185,6 @@ int run(int argc, char** argv) {
                                   : edem::specimens::wall_tie_rod::rod;
   p.tie_rod_diameter = rod_d_mm * 1e-3;
   p.load_at_column_top = load_at == "column-top";
-  if (vtk_every < 0) throw std::invalid_argument("option '--vtk-every': expected >= 0");
 
   const auto out = cli.out();
   edem_examples::run_settings settings;  // every option but --checkpoint-every
@@ -183,12 +195,19 @@ int run(int argc, char** argv) {
       .add("--tie-rod-diameter-mm", rod_d_mm).add("--load-at", load_at);
   const edem_examples::checkpointing ckpt(out, checkpoint_every, resume,
                                           "edem examples/shear_wall run record v3", settings);
-  edem::io::ensure_directory(out);
   const auto clock0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
 
+  // everything is checked before OUT is created
   shear_wall wall(p);
   const std::uint64_t total = wall.total_steps();
+  if (!ckpt.check_resume()) {
+    std::printf("shear_wall: %s\n", ckpt.finished_message().c_str());
+    return edem_examples::exit_ok;
+  }
+  edem_examples::require_enough_steps(rate_mm, total, wall.dt());
+  edem_examples::require_small_drag(wall, p.damping_h, rate_mm);
+  edem::io::ensure_directory(out);
   run_record rec;
   if (ckpt.resuming()) {
     ckpt.resume(wall.model(), rec);
@@ -454,7 +473,8 @@ int run(int argc, char** argv) {
   }
   std::printf("\n  wrote %s/{summary.json, curve.csv, failures.csv, curve.svg, failures.svg%s}\n",
               out.string().c_str(), vtk ? ", wall.pvd, vtk/" : "");
-  return cv && cv_apparent ? 0 : 1;
+  ckpt.mark_finished(wall.model());
+  return cv && cv_apparent ? edem_examples::exit_ok : edem_examples::exit_undefined;
 }
 
 }  // namespace

@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -39,18 +40,21 @@ int run(int argc, char** argv) {
   specimen_params p;
   double G_GPa = 0.5, thickness_mm = 8.9, length_mm = 600.0, gap_mm = 150.0, cell_mm = 25.0;
   double strain_permille = 2.0;
-  edem::detail::cli cli("two_rail_shear",
+  using edem::detail::cli;
+  cli cli("two_rail_shear",
                         "Two-rail shear test of a plywood panel lattice: simulated vs input shear\n"
                         "modulus, and the kg calibration (diagonal spring Kn = kg G).",
                         "results/two_rail_shear");
-  cli.option("G_GPa", G_GPa, "panel shear modulus G [GPa]")
-      .option("thickness_mm", thickness_mm, "panel thickness t [mm]")
-      .option("length_mm", length_mm, "shear zone length along the rails [mm]")
-      .option("gap_mm", gap_mm, "shear zone width between the rails [mm]")
-      .option("cell_mm", cell_mm, "lattice cell size (largest side) [mm]")
-      .option("strain_permille", strain_permille, "rail displacement / gap at the end of the ramp [1e-3]")
-      .option("zeta", p.zeta, "damping ratio of the first shear mode [-]")
-      .option("density", p.density, "density [kg/m^3]");
+  cli.option("G_GPa", G_GPa, "panel shear modulus G [GPa]", cli::greater(0))
+      .option("thickness_mm", thickness_mm, "panel thickness t [mm]", cli::greater(0))
+      .option("length_mm", length_mm, "shear zone length along the rails [mm]", cli::greater(0))
+      .option("gap_mm", gap_mm, "shear zone width between the rails [mm]", cli::greater(0))
+      .option("cell_mm", cell_mm, "lattice cell size (largest side) [mm]", cli::greater(0))
+      .option("strain_permille", strain_permille, "rail displacement / gap at the end of the ramp [1e-3]",
+              cli::greater(0))
+      .option("zeta", p.zeta, "damping ratio of the first shear mode [-]",
+              cli::below(0, 1).because("the run converges by under-damped decay"))
+      .option("density", p.density, "density [kg/m^3]", cli::greater(0));
   if (!cli.parse(argc, argv)) return 0;
   p.shear_modulus = G_GPa * 1e9;
   p.thickness = thickness_mm * 1e-3;

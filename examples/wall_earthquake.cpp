@@ -10,7 +10,9 @@
 // --pga-g, --noise-s and --seed (the synthetic record), --quiet-s; the wall --top-mass-kg,
 // --h (particle damping), --d3-mm, --cell-mm, --spacing-mm, --nail-spacing-mm (larger
 // values: a quick, coarse wall); --collapse-angle-inv N, --sample-ms, --vtk-every N (0: no
-// snapshots); --checkpoint-every N and --resume (below); --out DIR.
+// snapshots); --checkpoint-every N and --resume (below); --out DIR. Each numeric option has
+// its range (--help); a value out of range, or a RECORD that is not a readable file of its
+// --format, is refused naming it before anything is written (exit code 2).
 //
 // Without RECORD: a synthetic record (filtered noise, seed 1, 20 s) scaled to 1.2 g; on the
 // default wall it peaks at 1/23 rad and no nail fails (raise --pga-g to drive it further). A
@@ -105,36 +107,6 @@ struct record_options {
   bool component_given = false;
 };
 
-/// Takes RECORD and the string options out of argv (cli.hpp handles only numeric ones).
-std::vector<char*> split_args(int argc, char** argv, record_options& r) {
-  std::vector<char*> rest{argv[0]};
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    const auto value = [&]() -> std::string {
-      if (k + 1 >= argc) throw std::invalid_argument("option '" + a + "' needs a value");
-      return argv[++k];
-    };
-    if (a == "--format") r.format = eio::parse_record_format(r.format_text = value());
-    else if (a == "--units") r.unit = ld::parse_accel_unit(r.unit_text = value());
-    else if (a == "--component") {
-      const std::string v = r.component_text = value();
-      r.component_given = true;
-      if (v == "ns" || v == "NS") r.component = eio::jma_component::ns;
-      else if (v == "ew" || v == "EW") r.component = eio::jma_component::ew;
-      else if (v == "ud" || v == "UD") r.component = eio::jma_component::ud;
-      else throw std::invalid_argument("option '--component': '" + v + "': expected ns, ew or ud");
-    } else if (a.rfind("--", 0) != 0 && a != "-h") {
-      if (r.record) throw std::invalid_argument("a second record '" + a + "': expected one RECORD");
-      r.record = a;
-    } else {
-      rest.push_back(argv[k]);
-      if (a.find('=') == std::string::npos && a != "--help" && a != "-h" && k + 1 < argc)
-        rest.push_back(argv[++k]);  // its value, checked by cli
-    }
-  }
-  return rest;
-}
-
 /// Everything of the run that is not in the model: restored on --resume. (The record's
 /// position is the model's time.)
 struct run_record {
@@ -161,47 +133,64 @@ std::string record_fingerprint(const ld::ground_motion& g) {
 }
 
 int run(int argc, char** argv) {
-  const bool resume = edem_examples::take_flag(argc, argv, "--resume");
+  bool resume = false;
   record_options ro;
-  auto args = split_args(argc, argv, ro);
+  std::string record_text;
   shear_wall_params p;
   double pga_g = 0.0, quiet = 5.0, collapse_inv = 10.0, sample_ms = 5.0;
   double top_mass = 2000.0, d3_mm = p.nail_d3 * 1e3, noise_s = 20.0;
   double cell_mm = p.cell * 1e3, spacing_mm = p.member_spacing * 1e3, nail_mm = p.nail_spacing * 1e3;
   p.damping_h = 0.00036;  // ~5 % of critical in the sway mode (see the file comment)
   int vtk_every = 100000, seed = 1, checkpoint_every = 0;
-  edem::detail::cli cli("wall_earthquake",
-                        "Shear wall with a storey mass under a ground-motion record (relative\n"
-                        "coordinates, uniform base excitation). Positional RECORD and\n"
-                        "--format at2|knet|jma|plain, --units g|gal|m/s^2, --component ns|ew|ud\n"
-                        "select a record file; without RECORD a synthetic filtered-noise record.\n"
-                        "--resume (a flag) continues a run from OUT/checkpoint.edem.",
-                        "results/wall_earthquake");
-  cli.option("pga-g", pga_g,
-             "scale the record to this PGA [g] (0: a RECORD as read, the synthetic one at 1.2 g)")
-      .option("top-mass-kg", top_mass, "storey mass on the beam [kg]")
-      .option("h", p.damping_h, "particle viscous damping factor h [-]")
-      .option("quiet-s", quiet, "zero acceleration appended after the record [s]")
-      .option("collapse-angle-inv", collapse_inv, "collapse at drift angle 1/N rad")
-      .option("sample-ms", sample_ms, "drift sampling interval [ms]")
-      .option("d3-mm", d3_mm, "CN50 nail fracture slip D3 [mm]")
-      .option("cell-mm", cell_mm, "panel lattice cell size (largest side) [mm]")
-      .option("spacing-mm", spacing_mm, "frame particle spacing (largest) [mm]")
-      .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]")
-      .option("noise-s", noise_s, "duration of the synthetic record [s]")
-      .option("seed", seed, "seed of the synthetic record")
-      .option("vtk-every", vtk_every, "VTK snapshot every N steps (0: none)")
+  using edem::detail::cli;
+  cli cli("wall_earthquake",
+          "Shear wall with a storey mass under a ground-motion record (relative\n"
+          "coordinates, uniform base excitation). RECORD with --format, --units and\n"
+          "--component selects a record file; without RECORD a synthetic filtered-noise record.",
+          "results/wall_earthquake");
+  cli.positional("RECORD", record_text, "ground-motion record file (default: the synthetic record)")
+      .text("format", ro.format_text, "format of RECORD: at2|knet|jma|plain", "FORMAT")
+      .text("units", ro.unit_text, "acceleration unit of RECORD: g|gal|m/s^2 (default: the format's)", "UNIT")
+      .text("component", ro.component_text, "component of a JMA RECORD: ns|ew|ud", "ns|ew|ud")
+      .option("pga-g", pga_g,
+              "scale the record to this PGA [g] (0: a RECORD as read, the synthetic one at 1.2 g)", cli::at_least(0))
+      .option("top-mass-kg", top_mass, "storey mass on the beam [kg]", cli::at_least(0))
+      .option("h", p.damping_h, "particle viscous damping factor h [-]",
+              cli::within(0, 1).because("h = 1 is critical damping of a particle on its own springs"))
+      .option("quiet-s", quiet, "zero acceleration appended after the record [s]", cli::at_least(0))
+      .option("collapse-angle-inv", collapse_inv, "collapse at drift angle 1/N rad",
+              cli::at_least(1).because("a collapse angle of at most 1 rad"))
+      .option("sample-ms", sample_ms, "drift sampling interval [ms]", cli::greater(0))
+      .option("d3-mm", d3_mm, "CN50 nail fracture slip D3 [mm]", cli::greater(0))
+      .option("cell-mm", cell_mm, "panel lattice cell size (largest side) [mm]", cli::greater(0))
+      .option("spacing-mm", spacing_mm, "frame particle spacing (largest) [mm]", cli::greater(0))
+      .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]", cli::greater(0))
+      .option("noise-s", noise_s, "duration of the synthetic record [s]", cli::greater(0))
+      .option("seed", seed, "seed of the synthetic record", cli::at_least(0))
+      .option("vtk-every", vtk_every, "VTK snapshot every N steps (0: none)", cli::at_least(0))
       .option("checkpoint-every", checkpoint_every,
-              "save the run's state to OUT/checkpoint.edem every N steps (0: never)");
-  if (!cli.parse(static_cast<int>(args.size()), args.data())) return 0;
-  if (!(quiet >= 0 && collapse_inv >= 1 && sample_ms > 0 && top_mass >= 0 && pga_g >= 0 && vtk_every >= 0))
-    throw std::invalid_argument("options: expected quiet-s >= 0, collapse-angle-inv >= 1, sample-ms > 0, "
-                                "top-mass-kg >= 0, pga-g >= 0, vtk-every >= 0");
+              "save the run's state to OUT/checkpoint.edem every N steps (0: never)", cli::at_least(0))
+      .flag("resume", resume, "continue the run in OUT from OUT/checkpoint.edem (same options)")
+      .epilog("A RECORD that is not a readable file of its --format is refused naming it (exit code 2).\n");
+  if (!cli.parse(argc, argv)) return 0;
+  if (!record_text.empty()) ro.record = record_text;
+  if (cli.given("format")) ro.format = edem_examples::parse_word("--format", ro.format_text, eio::parse_record_format);
+  if (cli.given("units")) ro.unit = edem_examples::parse_word("--units", ro.unit_text, ld::parse_accel_unit);
+  if (cli.given("component")) {
+    const std::string& v = ro.component_text;
+    ro.component_given = true;
+    if (v == "ns" || v == "NS") ro.component = eio::jma_component::ns;
+    else if (v == "ew" || v == "EW") ro.component = eio::jma_component::ew;
+    else if (v == "ud" || v == "UD") ro.component = eio::jma_component::ud;
+    else throw std::invalid_argument("--component: '" + v + "' is not one of ns|ew|ud");
+  }
 
   ld::ground_motion g;
   if (ro.record) {
     if (!ro.format) throw std::invalid_argument("a RECORD needs --format (at2, knet, jma or plain)");
-    g = eio::read_ground_motion(*ro.record, *ro.format, ro.unit, ro.component);
+    g = edem_examples::read_input("RECORD", *ro.record, [&] {
+      return eio::read_ground_motion(*ro.record, *ro.format, ro.unit, ro.component);
+    });
   } else {
     if (ro.format || ro.unit || ro.component_given)
       throw std::invalid_argument("--format, --units and --component describe a RECORD file, and no RECORD was given "
@@ -233,10 +222,15 @@ int run(int argc, char** argv) {
       .add("--spacing-mm", spacing_mm).add("--nail-spacing-mm", nail_mm).add("--vtk-every", vtk_every);
   const edem_examples::checkpointing ckpt(out, checkpoint_every, resume,
                                           "edem examples/wall_earthquake run record v2", settings);
-  eio::ensure_directory(out);
   const auto clock0 = std::chrono::steady_clock::now();
 
+  // everything is checked before OUT is created
   wall_type wall(p);
+  if (!ckpt.check_resume()) {
+    std::printf("wall_earthquake: %s\n", ckpt.finished_message().c_str());
+    return edem_examples::exit_ok;
+  }
+  eio::ensure_directory(out);
   const auto ag = ld::acceleration_function(g);
   wall.model().set_ground_acceleration([ag](double t) { return edem::vec<double, 2>(ag(t), 0.0); });
   const std::uint64_t total = wall.total_steps();
@@ -371,7 +365,8 @@ int run(int argc, char** argv) {
               failures.empty() ? "-" : std::to_string(failures.front().time).c_str(), collapsed ? "yes" : "no");
   std::printf("  wrote %s/{drift.csv, failures.csv, summary.json, drift.svg%s}\n", out.string().c_str(),
               vtk ? ", wall.pvd, vtk/" : "");
-  return 0;
+  ckpt.mark_finished(wall.model());
+  return edem_examples::exit_ok;
 }
 
 }  // namespace

@@ -62,7 +62,8 @@
 //                   the method named, the cases finished out of all
 //   ida.svg         the IDA curves (Sa(T1) against peak drift) beside the fitted fragility
 //   cases/          a file per finished case
-// Exit status 0, or 4 if a case failed (the others' results are kept and written).
+// Exit status 0; 2 bad input (an option, --records or one of its files refused before anything is
+// written); 4 if a case failed (the others' results are kept and written); 1 other errors.
 #include "example_main.hpp"
 
 #include <edem/analysis/fragility.hpp>
@@ -286,12 +287,12 @@ std::vector<double> parse_list(const std::string& option, const std::string& tex
     double x = 0;
     const auto r = std::from_chars(part.data(), part.data() + part.size(), x);
     if (part.empty() || r.ec != std::errc() || r.ptr != part.data() + part.size() || !(x > 0) || !std::isfinite(x))
-      throw std::invalid_argument("option '" + option + "': '" + part + "' is not a number > 0");
+      throw std::invalid_argument(option + ": '" + part + "' (in '" + text + "') is not a number > 0 [g]");
     v.push_back(x);
   }
   std::sort(v.begin(), v.end());
   if (std::adjacent_find(v.begin(), v.end()) != v.end())
-    throw std::invalid_argument("option '" + option + "': a level is given twice");
+    throw std::invalid_argument(option + ": '" + text + "': a level is given twice");
   return v;
 }
 
@@ -299,88 +300,83 @@ std::size_t parse_index(const std::string& text, const std::string& what) {
   std::size_t v = 0;
   const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
   if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
-    throw std::invalid_argument("option '--case-range': " + what + " '" + text + "' is not an index >= 0");
+    throw std::invalid_argument("--case-range: " + what + " '" + text + "' is not an index >= 0");
   return v;
 }
 
 /// Parses the command line; false if --help was printed.
 bool parse(int argc, char** argv, options& o) {
-  o.collect = edem_examples::take_flag(argc, argv, "--collect");
-  o.list = edem_examples::take_flag(argc, argv, "--list");
-  std::vector<char*> rest{argv[0]};
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    const auto value = [&]() -> std::string {
-      if (k + 1 >= argc) throw std::invalid_argument("option '" + a + "' needs a value");
-      return argv[++k];
-    };
-    if (a == "--records") o.records = value();
-    else if (a == "--format") o.format = eio::parse_record_format(value());
-    else if (a == "--units") o.unit = ld::parse_accel_unit(value());
-    else if (a == "--component") {
-      const std::string v = value();
-      if (v == "ns" || v == "NS") o.component = eio::jma_component::ns;
-      else if (v == "ew" || v == "EW") o.component = eio::jma_component::ew;
-      else if (v == "ud" || v == "UD") o.component = eio::jma_component::ud;
-      else throw std::invalid_argument("option '--component': '" + v + "': expected ns, ew or ud");
-    } else if (a == "--scales") {
-      const std::string v = value();
-      if (v == "grid") o.hunt = false;
-      else if (v == "hunt") o.hunt = true;
-      else throw std::invalid_argument("option '--scales': '" + v + "': expected grid or hunt");
-    } else if (a == "--pga-grid") {
-      o.pga_grid = parse_list(a, value());
-    } else if (a == "--case-range") {
-      const std::string v = value();
-      const auto colon = v.find(':');
-      if (colon == std::string::npos) throw std::invalid_argument("option '--case-range': '" + v + "': expected A:B");
-      o.first = parse_index(v.substr(0, colon), "A");
-      o.last = parse_index(v.substr(colon + 1), "B");
-      if (o.last <= o.first) throw std::invalid_argument("option '--case-range': '" + v + "': expected A < B");
-      o.range = true;
-    } else {
-      rest.push_back(argv[k]);
-      if (a.find('=') == std::string::npos && a != "--help" && a != "-h" && k + 1 < argc) rest.push_back(argv[++k]);
-    }
-  }
   auto& w = o.wall;
   auto& h = o.hunt_options;
   h = {.first = 0.25, .step = 0.25, .step_increase = 0.125, .max_runs = 8, .tolerance = 0.1, .fill_tolerance = 0.25};
-  edem::detail::cli cli("wall_ida",
-                        "Incremental dynamic analysis of the shear wall with a storey mass over a\n"
-                        "record suite, and its collapse fragility. String options: --records DIR\n"
-                        "--format at2|knet|jma|plain --units g|gal|m/s^2 --component ns|ew|ud (a\n"
-                        "folder of records; default: a seeded synthetic suite), --scales grid|hunt,\n"
-                        "--pga-grid G1,G2,... [g], --case-range A:B (job array: run cases A..B-1);\n"
-                        "flags --collect (write the outputs from the case files only), --list.",
-                        "results/wall_ida");
-  cli.option("n-records", o.n_records, "synthetic records in the suite")
-      .option("record-s", o.record_s, "duration of a synthetic record [s]")
-      .option("seed", o.seed, "seed of the first synthetic record (then +1, +2, ...)")
-      .option("quiet-s", o.quiet_s, "zero acceleration appended to every record [s]")
-      .option("collapse-angle-inv", o.collapse_inv, "collapse at drift angle 1/N rad")
-      .option("fv-s", o.fv_s, "free vibration measured for T1 [s]")
-      .option("threads", o.threads, "cases run at once (0: one per core; MPI: one per rank)")
-      .option("top-mass-kg", w.top_mass, "storey mass on the beam [kg]")
-      .option("h", w.h, "particle viscous damping factor h [-]")
-      .option("d3-mm", w.d3_mm, "CN50 nail fracture slip D3 [mm]")
-      .option("cell-mm", w.cell_mm, "panel lattice cell size (largest side) [mm]")
-      .option("spacing-mm", w.spacing_mm, "frame particle spacing (largest) [mm]")
-      .option("nail-spacing-mm", w.nail_mm, "nail spacing along the panel edges (largest) [mm]")
-      .option("sample-ms", w.sample_ms, "drift sampling interval [ms]")
-      .option("hunt-first-g", h.first, "hunt-and-fill: first target PGA [g]")
-      .option("hunt-step-g", h.step, "hunt-and-fill: first step [g]")
-      .option("hunt-step-increase-g", h.step_increase, "hunt-and-fill: growth of the step per run [g]")
-      .option("hunt-runs", h.max_runs, "hunt-and-fill: runs per record")
-      .option("hunt-tolerance", h.tolerance, "hunt-and-fill: collapse bracket width / its upper end")
-      .option("kill-after", o.kill_after, "(tests) kill this process (SIGKILL) after N cases ended; 0: never");
-  if (!cli.parse(static_cast<int>(rest.size()), rest.data())) return false;
+  std::string records, format, units, component = "ns", scales = "grid", pga_grid = "0.5,0.75,1,1.25,1.5,1.75,2",
+                                                      case_range;
+  using edem::detail::cli;
+  cli cli("wall_ida",
+          "Incremental dynamic analysis of the shear wall with a storey mass over a\n"
+          "record suite, and its collapse fragility.",
+          "results/wall_ida");
+  cli.text("records", records, "a folder of record files (default: a seeded synthetic suite)", "DIR")
+      .text("format", format, "format of the --records files: at2|knet|jma|plain", "FORMAT")
+      .text("units", units, "acceleration unit of the --records files: g|gal|m/s^2", "UNIT")
+      .text("component", component, "component of JMA records: ns|ew|ud", "ns|ew|ud")
+      .option("scales", scales, "intensities: every record at each --pga-grid level, or hunt-and-fill",
+              {"grid", "hunt"})
+      .text("pga-grid", pga_grid, "target PGAs [g], comma-separated, each > 0", "G1,G2,...")
+      .text("case-range", case_range, "job array: run cases A..B-1 only", "A:B")
+      .flag("collect", o.collect, "write the outputs from the case files only")
+      .flag("list", o.list, "list the cases and exit")
+      .option("n-records", o.n_records, "synthetic records in the suite", cli::at_least(1))
+      .option("record-s", o.record_s, "duration of a synthetic record [s]", cli::greater(0))
+      .option("seed", o.seed, "seed of the first synthetic record (then +1, +2, ...)", cli::at_least(0))
+      .option("quiet-s", o.quiet_s, "zero acceleration appended to every record [s]", cli::at_least(0))
+      .option("collapse-angle-inv", o.collapse_inv, "collapse at drift angle 1/N rad",
+              cli::at_least(1).because("a collapse angle of at most 1 rad"))
+      .option("fv-s", o.fv_s, "free vibration measured for T1 [s]",
+              cli::at_least(1).because("T1 needs at least 3 zero crossings of the ~0.4 s sway"))
+      .option("threads", o.threads, "cases run at once (0: one per core; MPI: one per rank)", cli::at_least(0))
+      .option("top-mass-kg", w.top_mass, "storey mass on the beam [kg]", cli::at_least(0))
+      .option("h", w.h, "particle viscous damping factor h [-]",
+              cli::within(0, 1).because("h = 1 is critical damping of a particle on its own springs"))
+      .option("d3-mm", w.d3_mm, "CN50 nail fracture slip D3 [mm]", cli::greater(0))
+      .option("cell-mm", w.cell_mm, "panel lattice cell size (largest side) [mm]", cli::greater(0))
+      .option("spacing-mm", w.spacing_mm, "frame particle spacing (largest) [mm]", cli::greater(0))
+      .option("nail-spacing-mm", w.nail_mm, "nail spacing along the panel edges (largest) [mm]", cli::greater(0))
+      .option("sample-ms", w.sample_ms, "drift sampling interval [ms]", cli::greater(0))
+      .option("hunt-first-g", h.first, "hunt-and-fill: first target PGA [g]", cli::greater(0))
+      .option("hunt-step-g", h.step, "hunt-and-fill: first step [g]", cli::greater(0))
+      .option("hunt-step-increase-g", h.step_increase, "hunt-and-fill: growth of the step per run [g]",
+              cli::at_least(0))
+      .option("hunt-runs", h.max_runs, "hunt-and-fill: runs per record", cli::at_least(1))
+      .option("hunt-tolerance", h.tolerance, "hunt-and-fill: collapse bracket width / its upper end",
+              cli::greater(0))
+      .option("kill-after", o.kill_after, "(tests) kill this process (SIGKILL) after N cases ended; 0: never",
+              cli::at_least(0))
+      .epilog("--records DIR: a missing folder, or a file in it that is not a record of --format, is\n"
+              "refused naming it (exit code 2). Exit code 4: a case failed (the others are written).\n");
+  if (!cli.parse(argc, argv)) return false;
   o.out = cli.out();
-  if (!(o.n_records >= 1 && o.record_s > 0 && o.quiet_s >= 0 && o.collapse_inv >= 1 && o.fv_s >= 1 &&
-        o.threads >= 0 && w.top_mass >= 0 && w.sample_ms > 0 && o.kill_after >= 0))
-    throw std::invalid_argument("options: expected n-records >= 1, record-s > 0, quiet-s >= 0, "
-                                "collapse-angle-inv >= 1, fv-s >= 1, threads >= 0, top-mass-kg >= 0, "
-                                "sample-ms > 0, kill-after >= 0");
+  if (cli.given("records")) {
+    o.records = records;
+    edem_examples::require_input_directory("--records", *o.records);
+  }
+  if (cli.given("format")) o.format = edem_examples::parse_word("--format", format, eio::parse_record_format);
+  if (cli.given("units")) o.unit = edem_examples::parse_word("--units", units, ld::parse_accel_unit);
+  if (component == "ns" || component == "NS") o.component = eio::jma_component::ns;
+  else if (component == "ew" || component == "EW") o.component = eio::jma_component::ew;
+  else if (component == "ud" || component == "UD") o.component = eio::jma_component::ud;
+  else throw std::invalid_argument("--component: '" + component + "' is not one of ns|ew|ud");
+  o.hunt = scales == "hunt";
+  if (cli.given("pga-grid")) o.pga_grid = parse_list("--pga-grid", pga_grid);
+  if (cli.given("case-range")) {
+    const std::string& v = case_range;
+    const auto colon = v.find(':');
+    if (colon == std::string::npos) throw std::invalid_argument("--case-range: '" + v + "': expected A:B");
+    o.first = parse_index(v.substr(0, colon), "A");
+    o.last = parse_index(v.substr(colon + 1), "B");
+    if (o.last <= o.first) throw std::invalid_argument("--case-range: '" + v + "': expected A < B");
+    o.range = true;
+  }
   edem::validate(h);
   if (o.records && !o.format) throw std::invalid_argument("--records needs --format (at2, knet, jma or plain)");
   if (o.threads == 0) o.threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
@@ -414,7 +410,8 @@ std::vector<suite_record> make_records(const options& o) {
     if (files.empty()) throw std::invalid_argument("--records " + o.records->string() + ": no files in it");
     for (const auto& f : files) {
       suite_record r;
-      r.g = eio::read_ground_motion(f, *o.format, o.unit, o.component);
+      r.g = edem_examples::read_input("--records file", f,
+                                      [&] { return eio::read_ground_motion(f, *o.format, o.unit, o.component); });
       r.name = f.filename().string();
       for (char& c : r.name)
         if (c == ',' || c == '"' || c == '|' || static_cast<unsigned char>(c) < 32) c = '_';

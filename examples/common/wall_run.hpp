@@ -11,12 +11,14 @@
 /// line's before the model is touched (run_settings::require_same_as), then the model and
 /// the record are restored and the output files rewritten from the record up to the
 /// checkpoint and continued, so a killed and resumed run writes the same files as an
-/// unbroken one.
+/// unbroken one. A checkpointed run that finished leaves OUT/checkpoint.finished: --resume
+/// then says so and rewrites nothing.
 ///
 /// Record layout: put_string(tag), the settings, what the example writes, then the record's
 /// own length as a u64, so that it can be found at the end of the checkpoint file (the user
 /// blob ends the payload) without restoring a model.
 
+#include <edem/io/atomic_file.hpp>
 #include <edem/io/checkpoint.hpp>
 #include <edem/io/csv.hpp>
 #include <edem/io/vtk.hpp>
@@ -26,6 +28,7 @@
 #include <array>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -237,6 +240,68 @@ class progress {
   std::uint64_t m_total, m_part, m_next = 0;
   std::chrono::steady_clock::time_point m_start;
 };
+
+// ---------------------------------------------------------------- refusals before a run
+
+/// The shortest drive accepted: a monotonic or cyclic drive reaching its largest displacement
+/// in fewer steps than this is refused. The wall's nails slip through their envelope in
+/// some ten thousand steps at the defaults (200 mm in 2e6 steps); far fewer steps mean a
+/// drive of more than ~0.2 mm per step, a shock that the quasi-static evaluation (docs/
+/// method.md section 7) cannot read.
+inline constexpr std::uint64_t min_drive_steps = 1000;
+
+/// Refuses (std::invalid_argument, exit code 2) a drive at `rate_mm` [mm/s] whose `steps` to
+/// the largest displacement are fewer than min_drive_steps, naming the option and the value.
+inline void require_enough_steps(double rate_mm, std::uint64_t steps, double dt) {
+  if (steps >= min_drive_steps) return;
+  char msg[400];
+  std::snprintf(msg, sizeof msg,
+                "--rate-mm-per-s: %g is too fast: the drive reaches its largest displacement in %llu "
+                "steps of %.3g s, expected >= %llu (a quasi-static drive; lower the rate)",
+                rate_mm, static_cast<unsigned long long>(steps), dt,
+                static_cast<unsigned long long>(min_drive_steps));
+  throw std::invalid_argument(msg);
+}
+
+/// The particle-damping drag accepted, as a fraction of drag_reference_load: 10 %. The
+/// estimate below is the steady drag during the drive: 0.153 kN at the defaults (h 0.01,
+/// 10 mm/s; measured 0.151 kN, 1.3 % of the default wall's Pmax of 11.5 kN), with short peaks
+/// of 0.60 kN as nails fail. 10 % admits h 0.01 up to ~75 mm/s (50 mm/s is the resume checks'
+/// and cyclic_wall's fast rate) and refuses a drag that is a visible part of the load.
+inline constexpr double max_drag_fraction = 0.10;
+inline constexpr double drag_reference_load = 11.5e3;  ///< N, Pmax of the default wall
+
+/// The drag sum_i C_i v_x,i of the particle dashpots (specimens/shear_wall.hpp) estimated
+/// before the run: the wall shearing as a whole at the drive speed `rate` [m/s], each
+/// particle moving at rate * y / H (the sill at rest, the beam at the drive speed). Builds
+/// the damping coefficients now (model::prepare(), as the first step would).
+template <class Wall>
+double estimated_drag(Wall& w, double rate) {
+  w.model().prepare();
+  const auto& pt = w.model().particles();
+  const double H = w.params().height;
+  double drag = 0;
+  for (decltype(pt.size()) i = 0; i < pt.size(); ++i) {
+    const double y = pt.position(i)[1];
+    drag += pt.damping[static_cast<std::size_t>(i)] * rate * std::clamp(y / H, 0.0, 1.0);
+  }
+  return drag;
+}
+
+/// Refuses a damping factor `h` that makes the estimated drag exceed max_drag_fraction of
+/// drag_reference_load at the drive speed `rate_mm` [mm/s], naming both options.
+template <class Wall>
+void require_small_drag(Wall& w, double h, double rate_mm) {
+  const double drag = estimated_drag(w, rate_mm * 1e-3);
+  if (drag <= max_drag_fraction * drag_reference_load) return;
+  char msg[500];
+  std::snprintf(msg, sizeof msg,
+                "--h: %g with --rate-mm-per-s %g: the particle-damping drag would be about %.3g kN, "
+                "more than %.0f %% of the wall's load (%.3g kN, Pmax of the default wall): the "
+                "damping, not the wall, would carry the load; lower --h or --rate-mm-per-s",
+                h, rate_mm, drag * 1e-3, max_drag_fraction * 100, drag_reference_load * 1e-3);
+  throw std::invalid_argument(msg);
+}
 
 // ---------------------------------------------------------------- run settings
 
@@ -494,19 +559,52 @@ class checkpointing {
 
   [[nodiscard]] bool resuming() const { return m_resume; }
   [[nodiscard]] const std::filesystem::path& file() const { return m_file; }
+  /// OUT/checkpoint.finished: written when a checkpointed run has finished (all its files
+  /// written), removed when a new run starts in OUT; --resume then has nothing to do.
+  [[nodiscard]] std::filesystem::path finished_file() const {
+    return m_file.parent_path() / "checkpoint.finished";
+  }
 
-  /// --resume: checks that the checkpoint was written with these settings (else
-  /// std::invalid_argument naming each option that differs, before anything is changed),
-  /// then restores `model` and `record` (its fields(), see record_writer) from it.
-  template <class Model, class Record>
-  void resume(Model& model, Record& record) const {
+  /// --resume, before anything is created or written: refuses (std::invalid_argument) a
+  /// missing checkpoint or one written with other settings (naming each option that
+  /// differs). Returns false if the run in OUT has finished: nothing to resume; the caller
+  /// says so and stops, rewriting nothing. Without --resume: true.
+  [[nodiscard]] bool check_resume() const {
+    if (!m_resume) return true;
     if (!std::filesystem::exists(m_file))
       throw std::invalid_argument("--resume: there is no " + m_file.string() +
                                   " (a run with --checkpoint-every N and the same --out writes it)");
+    if (std::filesystem::exists(finished_file())) return false;
     m_settings.require_same_as(record_reader(record_reader::peek(m_file), m_tag, m_file).settings(), m_file);
+    return true;
+  }
+
+  /// The message of a --resume on a finished run (the caller prints it and exits with 0).
+  [[nodiscard]] std::string finished_message() const {
+    std::string line;
+    std::ifstream in(finished_file());
+    std::getline(in, line);
+    return "--resume: the run in " + m_file.parent_path().string() + " has finished (" + line +
+           "): nothing to resume, no file rewritten (run without --resume to start it again)";
+  }
+
+  /// --resume: restores `model` and `record` (its fields(), see record_writer) from the
+  /// checkpoint (check_resume() has checked it first).
+  template <class Model, class Record>
+  void resume(Model& model, Record& record) const {
     record_reader in(edem::io::load_checkpoint(model, m_file), m_tag, m_file);
     record.fields(in);
     in.finish();
+  }
+
+  /// At the end of a checkpointed run, after its last file: writes finished_file().
+  template <class Model>
+  void mark_finished(const Model& m) const {
+    if (m_every == 0) return;
+    char line[120];
+    std::snprintf(line, sizeof line, "finished at step %llu, t %.6g s\n",
+                  static_cast<unsigned long long>(m.step_count()), m.time());
+    edem::io::write_file_atomic(finished_file(), line);
   }
 
   /// Runs `wall` on to its last step, saving the checkpoint (model and `record`) every N
@@ -519,6 +617,7 @@ class checkpointing {
                     const std::function<bool()>& stop = {}) const {
     const std::uint64_t total = wall.total_steps();
     std::uint64_t steps = 0;
+    if (!m_resume) std::filesystem::remove(finished_file());  // a new run in OUT
     while (wall.model().step_count() < total) {
       const std::uint64_t k = wall.model().step_count();
       std::uint64_t next = total;
