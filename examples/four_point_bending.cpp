@@ -40,9 +40,9 @@ int run(int argc, char** argv) {
   double width_mm = 100.0, depth_mm = 100.0;
   using edem::detail::cli;
   cli cli("four_point_bending",
-                        "Four-point bending of a timber member as a particle chain: converged\n"
-                        "dynamic deflection vs Euler-Bernoulli, and the kb calibration (Ks = kb MOE).",
-                        "results/four_point_bending");
+          "Four-point bending of a timber member as a particle chain: converged\n"
+          "dynamic deflection vs Euler-Bernoulli, and the kb calibration (Ks = kb MOE).",
+          "results/four_point_bending");
   cli.option("E_GPa", E_GPa, "modulus of elasticity MOE [GPa]", cli::greater(0))
       .option("load_kN", load_kN, "total load P, P/2 at each load point [kN]", cli::greater(0))
       .option("spacing_mm", spacing_mm, "largest particle spacing [mm]", cli::greater(0))

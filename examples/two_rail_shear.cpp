@@ -42,9 +42,9 @@ int run(int argc, char** argv) {
   double strain_permille = 2.0;
   using edem::detail::cli;
   cli cli("two_rail_shear",
-                        "Two-rail shear test of a plywood panel lattice: simulated vs input shear\n"
-                        "modulus, and the kg calibration (diagonal spring Kn = kg G).",
-                        "results/two_rail_shear");
+          "Two-rail shear test of a plywood panel lattice: simulated vs input shear\n"
+          "modulus, and the kg calibration (diagonal spring Kn = kg G).",
+          "results/two_rail_shear");
   cli.option("G_GPa", G_GPa, "panel shear modulus G [GPa]", cli::greater(0))
       .option("thickness_mm", thickness_mm, "panel thickness t [mm]", cli::greater(0))
       .option("length_mm", length_mm, "shear zone length along the rails [mm]", cli::greater(0))
