@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Each examples/<stem>.cpp is a program named <stem>; examples/support/ holds what they share
 # (the edem_examples_support target, defined by the top-level CMakeLists.txt: headers for the
-# examples only, not part of the library).
+# examples only, not part of the library, with CLI11 for the command lines).
 file(GLOB edem_example_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 foreach(src IN LISTS edem_example_sources)
   get_filename_component(stem "${src}" NAME_WE)
@@ -56,6 +56,27 @@ foreach(example IN ITEMS shear_wall cyclic_wall wall_earthquake)
     set_tests_properties(demo.resume.${example} PROPERTIES LABELS demo)
   endif()
 endforeach()
+
+# examples.refusals: bad options and files are refused (exit code 2) naming the option or
+# file and the value, before any --out folder is made; a completed run with undefined
+# characteristic values exits with 3; --resume on a finished run says so
+# (tests/robustness/refusals.cmake). Label examples: it runs in the test preset (seconds).
+set(_refusal_examples shear_wall cyclic_wall wall_earthquake response_spectrum wall_ida four_point_bending)
+set(_refusal_args "")
+set(_refusal_ok ON)
+foreach(example IN LISTS _refusal_examples)
+  if(NOT TARGET ${example})
+    set(_refusal_ok OFF)
+  endif()
+  string(TOUPPER ${example} _var)
+  list(APPEND _refusal_args -D${_var}=$<TARGET_FILE:${example}>)
+endforeach()
+if(_refusal_ok)
+  add_test(NAME examples.refusals
+    COMMAND ${CMAKE_COMMAND} ${_refusal_args} -DOUT=${PROJECT_BINARY_DIR}/results/refusals
+            -P ${PROJECT_SOURCE_DIR}/tests/robustness/refusals.cmake)
+  set_tests_properties(examples.refusals PROPERTIES LABELS examples TIMEOUT 300)
+endif()
 
 # tools/plot_results.py on the demo's and the resume checks' outputs (the figures users draw).
 # Needs a Python with matplotlib and pandas (Debian's python3-matplotlib python3-pandas are
