@@ -18,6 +18,7 @@
 #include "model/particles.hpp"
 #include "model/spring_store.hpp"
 #include "model/events.hpp"
+#include "model/damping_coefficients.hpp"
 #include "model/model.hpp"
 #include "build/frame_member.hpp"
 #include "build/panel.hpp"

@@ -7,6 +7,7 @@
 /// benchmark lattice prescribes (C/m = 0.001 1/s).
 
 #include "../detail/require.hpp"
+#include "../model/damping_coefficients.hpp"  // the coefficients the model computes for it
 
 namespace edem {
 

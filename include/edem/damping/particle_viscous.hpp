@@ -11,6 +11,7 @@
 /// motion as well, which is what the paper's quasi-static runs rely on to converge.
 
 #include "../detail/require.hpp"
+#include "../model/damping_coefficients.hpp"  // the coefficients the model computes for it
 
 #include <cmath>
 

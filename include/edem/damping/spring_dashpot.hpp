@@ -11,6 +11,7 @@
 /// step behind for central difference), which keeps the scheme explicit.
 
 #include "../detail/require.hpp"
+#include "../model/damping_coefficients.hpp"  // the coefficients the model computes for it
 
 #include <cmath>
 
