@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Fuzz target: the checkpoint loader (io/checkpoint.hpp) on arbitrary bytes, into a small
-// shear wall (all five spring stores, hysteretic and breakable law histories).
+// shear wall (all its spring stores, hysteretic law histories).
 //
 // The checksum would stop almost every mutation at the header, so the first input byte
 // selects a mode: even = the bytes as they are (header checks, length, checksum); odd = the

@@ -65,9 +65,14 @@ template <class L, class S>
 void check_zero_and_broken(const typename L::template params<S>& p, S d_break) {
   typename L::template state<S> st{};
   CHECK(L::evaluate(p, st, S(0)).force == S(0));
-  CHECK(L::evaluate(p, st, d_break).broken);
-  CHECK(L::evaluate(p, st, S(0.001)).force == S(0));
-  CHECK(L::evaluate(p, st, S(-0.001)).force == S(0));
+  // fracture is reported with zero force at the limit and past it (the spring store keeps
+  // the spring broken from the first report on: model tests, e.g. specimen_test.cpp)
+  const auto r = L::evaluate(p, st, d_break);
+  CHECK(r.broken);
+  CHECK(r.force == S(0));
+  const auto past = L::evaluate(p, st, S(2) * d_break);
+  CHECK(past.broken);
+  CHECK(past.force == S(0));
 }
 
 }  // namespace
@@ -90,7 +95,7 @@ TEST_CASE_TEMPLATE("conformance: force = dE/dd inside every branch", S, float, d
       pl, {{0, 1e-3}, {1e-3, 3e-3}, {3e-3, 4e-3}, {4e-3, 6e-3}, {6e-3, 10e-3}, {-3e-3, -1e-3}});
 }
 
-TEST_CASE_TEMPLATE("conformance: zero force at rest, broken stays broken", S, float, double) {
+TEST_CASE_TEMPLATE("conformance: zero force at rest, fracture at and past the limit", S, float, double) {
   const auto cn50 = edem::paper::cn50<S>();
   const auto c120 = edem::paper::c120<S>();
   check_zero_and_broken<edem::trilinear, S>(cn50, cn50.d3);

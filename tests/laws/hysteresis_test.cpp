@@ -24,14 +24,21 @@ using law_test::c120_kN;
 using law_test::cn50_kN;
 using law_test::find;
 
-/// Evaluates law L along a path given in mm; returns P in kN per sample, NaN once broken.
+/// Evaluates law L along a path given in mm; returns P in kN per sample, 0 from the first
+/// fracture report on (as the spring store does: it evaluates a broken spring no more).
 template <class L, class S>
 std::vector<double> run(const typename L::template params<S>& p, const std::vector<double>& mm,
                         std::size_t* broke_at = nullptr) {
   typename L::template state<S> st{};
   std::vector<double> out;
+  bool broken = false;
   for (std::size_t i = 0; i < mm.size(); ++i) {
+    if (broken) {
+      out.push_back(0.0);
+      continue;
+    }
     const auto r = L::evaluate(p, st, static_cast<S>(mm[i] * 1e-3));
+    broken = r.broken;
     if (r.broken && broke_at) *broke_at = i;
     out.push_back(static_cast<double>(r.force) * 1e-3);
   }

@@ -92,6 +92,7 @@ TEST_CASE("local axes: references from positions and their validation") {
 TEST_CASE_TEMPLATE("breakable<linear>: the same law, declared breakable", S, float, double) {
   using L = edem::breakable<edem::linear>;
   static_assert(L::can_break && !edem::linear::can_break);
+  static_assert(std::is_same_v<L::state<S>, edem::linear::state<S>>);
   static_assert(edem::LawWithEnergy<L, S>);
   const L::params<S> p{S(2e6)};
   L::state<S> st{};
@@ -100,8 +101,5 @@ TEST_CASE_TEMPLATE("breakable<linear>: the same law, declared breakable", S, flo
   CHECK(static_cast<double>(L::energy(p, st, S(0.001))) == doctest::Approx(1.0));
   CHECK(L::initial_stiffness(p) == S(2e6));
   CHECK(L::max_stiffness(p) == S(2e6));
-  st.broken = true;  // as if removed together with a partner
-  CHECK(L::evaluate(p, st, S(0.001)).force == S(0));
-  CHECK(L::energy(p, st, S(0.001)) == S(0));
   CHECK_THROWS_AS(L::validate(L::params<S>{S(0)}), std::invalid_argument);
 }

@@ -48,11 +48,10 @@ TEST_CASE_TEMPLATE("pentalinear: fracture at D3 in tension only", S, float, doub
   const auto r = law::evaluate(p, st, p.d3);
   CHECK(r.broken);
   CHECK(r.force == S(0));
-  for (const S d : {S(0.010), S(-0.010), S(0)}) {  // neither tension nor compression after
-    const auto again = law::evaluate(p, st, d);
-    CHECK_FALSE(again.broken);
-    CHECK(again.force == S(0));
-  }
+  // past D3 too (the store records the first report; the law keeps no broken flag)
+  const auto again = law::evaluate(p, st, S(2) * p.d3);
+  CHECK(again.broken);
+  CHECK(again.force == S(0));
   // compression never breaks, however far
   for (const auto past : {edem::continuation::hold, edem::continuation::extend}) {
     const auto q = c120_si<S>(past);

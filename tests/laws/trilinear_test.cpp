@@ -88,21 +88,18 @@ TEST_CASE_TEMPLATE("trilinear: fracture exactly at D3, broken for good", S, floa
     const auto r = law::evaluate(p, st, std::nextafter(p.d3, S(0)));
     CHECK_FALSE(r.broken);
     CHECK(r.force > S(1249));
-    CHECK_FALSE(st.broken);
   }
   {
     law::state<S> st{};
     const auto r = law::evaluate(p, st, p.d3);  // at D3: broken
     CHECK(r.broken);
     CHECK(r.force == S(0));
-    CHECK(st.broken);
-    // later: zero force forever, fracture reported only once, even well below D3
-    for (const S d : {S(0.024), S(0.010), S(0.0003), S(0), S(0.030)}) {
-      const auto again = law::evaluate(p, st, d);
-      CHECK_FALSE(again.broken);
-      CHECK(again.force == S(0));
-      CHECK(law::energy(p, st, d) == S(0));
-    }
+    CHECK(law::energy(p, st, p.d3) == S(0));
+    // reported again past D3 (the store keeps the first report; the law no broken flag)
+    const auto again = law::evaluate(p, st, S(0.030));
+    CHECK(again.broken);
+    CHECK(again.force == S(0));
+    CHECK(law::energy(p, st, S(0.030)) == S(0));
   }
   {
     law::state<S> st{};

@@ -85,7 +85,7 @@ struct checkpoint_error : std::runtime_error {
 };
 
 /// Version of the file layout above; bumped whenever it changes.
-inline constexpr std::uint32_t checkpoint_format_version = 2;  ///< 2: fingerprint covers supports and loads
+inline constexpr std::uint32_t checkpoint_format_version = 3;  ///< 3: law histories without a broken flag
 inline constexpr std::array<char, 8> checkpoint_magic = {'E', 'D', 'E', 'M', 'C', 'K', 'P', 'T'};
 inline constexpr std::size_t checkpoint_header_size = 56;
 

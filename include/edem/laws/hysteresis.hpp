@@ -16,8 +16,9 @@
 /// evaluation whose deformation reaches a side's fracture limit, d >= D3 (positive side) or
 /// -d >= limit of the negative side (if that side breaks). Since the largest excursion so far
 /// is the running maximum of d, "the maximum excursion reaching D3" and "d >= D3 now" are the
-/// same event. That evaluation returns {0, broken = true}; the state remembers it, and every
-/// later evaluation returns zero force (the store also never evaluates a broken spring again).
+/// same event. Every evaluation at or past a limit returns {0, broken = true}; the spring
+/// store records the first in its broken flag, the only record of a broken spring, and from
+/// then on drops whatever the law returns for it (docs/architecture.md section 3.3).
 ///
 /// **Rules** (a plain struct: nested `state<S>` (trivially copyable history), `static
 /// constexpr bool elastic`, `validate(positive, negative)` and
@@ -251,7 +252,7 @@ struct slip_pinching {
 };
 
 /// A joint law: envelope `Env` with hysteresis rule `Rule` (monotonic by default).
-/// The params are the envelope's; the state is the rule's history plus the broken flag.
+/// The params are the envelope's; the state is the rule's history.
 template <class Env, class Rule = monotonic>
 struct hysteretic {
   using envelope = Env;
@@ -263,7 +264,6 @@ struct hysteretic {
   template <class S>
   struct state {
     typename Rule::template state<S> history{};  ///< the rule's unloading/reloading history
-    bool broken = false;                         ///< set by the evaluation that broke it
   };
 
   static constexpr bool can_break = Env::can_break;
@@ -291,14 +291,10 @@ struct hysteretic {
 
   template <class S>
   static law_response<S> evaluate(const params<S>& p, state<S>& st, S d) {
-    if (st.broken) return {S(0), false};
     const auto pos = Env::positive(p);
     const auto neg = Env::negative(p);
     if constexpr (can_break) {
-      if (d >= pos.fracture_limit() || -d >= neg.fracture_limit()) {
-        st.broken = true;
-        return {S(0), true};
-      }
+      if (d >= pos.fracture_limit() || -d >= neg.fracture_limit()) return {S(0), true};
     }
     return {Rule::force(pos, neg, st.history, d), false};
   }
@@ -322,10 +318,10 @@ struct hysteretic {
 
   /// Stored energy (J), only for the path-independent `monotonic` rule (see file comment).
   template <class S>
-  static S energy(const params<S>& p, const state<S>& st, S d)
+  static S energy(const params<S>& p, const state<S>&, S d)
     requires(Rule::elastic)
   {
-    return st.broken ? S(0) : envelope_energy(p, d);
+    return envelope_energy(p, d);
   }
 };
 

@@ -17,16 +17,29 @@
 
 namespace edem {
 
-template <class S>
+/// One spring's fracture. `nodes` has room for N nodes, of which `arity` are valid: a model
+/// emits fracture_event<S, N> with N its largest kinematics arity (model::max_arity), and
+/// an observer may take fracture_event<S> (N = 3, enough for every kinematics of the
+/// library) or any N at least the model's: a smaller event converts to a larger one.
+template <class S, std::size_t N = 3>
 struct fracture_event {
   std::size_t store = 0;    ///< index of the spring type in the model's spring list
   std::size_t spring = 0;   ///< index of the spring in its store (stays valid: tombstones)
   int arity = 0;            ///< number of valid entries in `nodes`
-  std::array<index_t, 3> nodes{};  ///< particle indices
+  std::array<index_t, N> nodes{};  ///< particle indices
   std::uint64_t step = 0;   ///< step in which the law reported fracture
   S time{};                 ///< s, time at which the forces of that step were evaluated
   S deformation{};          ///< m or rad, deformation that broke the spring
   S force_before{};         ///< N or N m, force the spring carried in the step before
+
+  fracture_event() = default;
+  template <std::size_t M>
+    requires(M < N)
+  fracture_event(const fracture_event<S, M>& e)  // NOLINT: implicit, widening
+      : store(e.store), spring(e.spring), arity(e.arity), step(e.step), time(e.time),
+        deformation(e.deformation), force_before(e.force_before) {
+    for (std::size_t a = 0; a < M; ++a) nodes[a] = e.nodes[a];
+  }
 };
 
 /// Observes nothing; the step's observer calls compile away.

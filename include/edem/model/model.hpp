@@ -74,6 +74,10 @@ class model {
   using stores_type = std::tuple<store_type<Springs>...>;
   template <class Spring>
   static constexpr std::size_t store_index = detail::index_of<Spring, Springs...>();
+  /// The most nodes of a spring type: the size of the fracture events' node list.
+  static constexpr std::size_t max_arity =
+      std::max({static_cast<std::size_t>(Springs::kinematics::arity)...});
+  using fracture_event_type = fracture_event<S, max_arity>;
 
   /// dt in s. Damping parameters per the policy (e.g. {h} for particle_viscous).
   explicit model(S dt, damping_params damping = {}) : m_damping(damping) {
@@ -108,6 +112,20 @@ class model {
     check_nodes<Spring>(nodes);
     m_dirty = true;
     return springs<Spring>().add(nodes, reference, params);
+  }
+
+  /// Fracture link: when spring k_a of type SpringA or spring k_b of type SpringB breaks,
+  /// the other is removed in the same step (docs/architecture.md section 3.3): reported
+  /// right after it and counted by broken_count(). Links chain (a spring may have several).
+  template <class SpringA, class SpringB>
+  void link_fracture(std::size_t k_a, std::size_t k_b) {
+    static_assert(store_index<SpringA> < sizeof...(Springs) && store_index<SpringB> < sizeof...(Springs),
+                  "edem::model::link_fracture: a spring type is not in the model's spring list");
+    detail::require(k_a < springs<SpringA>().size(), "fracture link: first spring index", k_a,
+                    "an index in [0, " + std::to_string(springs<SpringA>().size()) + ")");
+    detail::require(k_b < springs<SpringB>().size(), "fracture link: second spring index", k_b,
+                    "an index in [0, " + std::to_string(springs<SpringB>().size()) + ")");
+    m_links.link(store_index<SpringA>, k_a, store_index<SpringB>, k_b);
   }
 
   /// Fixes every coordinate of particle i at its current position.
@@ -316,7 +334,7 @@ class model {
     ++m_step;
     // a non-finite position throws (constrained coordinates are set after the blocks')
     m_finite.check(m_particles, this_step, !m_constraints.prescribed_finite(m_particles));
-    detail::report_fractures(*this, m_stores, observer, this_step, this_time, m_broken);
+    detail::report_fractures<max_arity>(*this, m_stores, m_links, observer, this_step, this_time, m_broken);
     if constexpr (requires { observer.on_step(*this); }) observer.on_step(*this);
   }
 
@@ -461,6 +479,7 @@ class model {
   detail::constraint_set<S, D> m_constraints;
   detail::load_set<S, D> m_loads;
   detail::finite_check<S, D> m_finite;
+  detail::fracture_links<sizeof...(Springs)> m_links;
 };
 
 }  // namespace edem

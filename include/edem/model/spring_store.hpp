@@ -41,6 +41,7 @@ struct spring_store {
 
   using kinematics = Kin;
   using law = Lw;
+  static constexpr int dim = D;
   static constexpr int arity = Kin::arity;
   static constexpr std::size_t n_nodes = static_cast<std::size_t>(arity);
   using nodes_type = std::array<index_t, n_nodes>;

@@ -91,7 +91,6 @@
 #include "../kinematics/local_axes.hpp"
 #include "../kinematics/slip.hpp"
 #include "../laws/bearing.hpp"
-#include "../laws/breakable.hpp"
 #include "../laws/frame_joint.hpp"
 #include "../laws/linear.hpp"
 #include "../laws/pentalinear.hpp"
@@ -297,7 +296,7 @@ class basic_shear_wall {
   using rotational = spring<angular, linear>;
   using nail_spring = spring<slip, NailLaw>;
   using joint_axial = spring<axial_component, tension_only<trilinear>>;
-  using joint_shear = spring<shear_component, breakable<linear>>;
+  using joint_shear = spring<shear_component, linear>;
   using bearing_spring = spring<axial_component, bearing>;
   using tie_rod_spring = spring<axial, tension_only<linear>>;
   using model_type = edem::model<S, 2, particle_viscous, central_difference, normal, rotational,
@@ -311,7 +310,7 @@ class basic_shear_wall {
       : basic_shear_wall(p, default_nail_params(p)) {}
   /// The wall with the nail law's own parameters.
   basic_shear_wall(const shear_wall_params& p, const nail_params& nail)
-      : m_p(p), m_nail(nail), m_model(p.dt, {p.damping_h}), m_linker(m_model) {
+      : m_p(p), m_nail(nail), m_model(p.dt, {p.damping_h}), m_joint_builder(m_model) {
     build();
   }
   basic_shear_wall(const basic_shear_wall&) = delete;
@@ -413,13 +412,12 @@ class basic_shear_wall {
                     const std::function<void(const basic_shear_wall&, const shear_wall_failure&)>& on_failure,
                     std::uint64_t steps = std::numeric_limits<std::uint64_t>::max()) {
     recorder rec{this, &on_failure};
-    auto obs = m_linker.then(rec);
     const std::uint64_t total = total_steps();
     const std::uint64_t every = steps_per_sample();
     if (m_model.step_count() == 0 && on_sample) on_sample(*this, sample());
     std::uint64_t n = 0;
     while (n < steps && m_model.step_count() < total) {
-      m_model.step(obs);
+      m_model.step(rec);
       ++n;
       const std::uint64_t k = m_model.step_count();
       if (on_sample && (k % every == 0 || k == total)) on_sample(*this, sample());
@@ -557,7 +555,7 @@ class basic_shear_wall {
       edem::detail::require(fn != build::no_node, "shear wall joint point [m]", at,
                             "a particle of the sill / beam");
       shear_wall_joint j;
-      j.springs = m_linker.add(fn, column_node, axis, p.clamp, {p.joint_shear_stiffness});
+      j.springs = m_joint_builder.add(fn, column_node, axis, p.clamp, {p.joint_shear_stiffness});
       const v2 s0 = m_model.particles().position(column_node) - m_model.particles().position(fn);
       j.bearing = m_model.template add<bearing_spring>({fn, column_node}, m_bearing,
                                                        local_axes::axial<S, 2>(axis, s0));
@@ -624,7 +622,7 @@ class basic_shear_wall {
   shear_wall_params m_p;
   nail_params m_nail;
   model_type m_model;
-  joints_type m_linker;
+  joints_type m_joint_builder;
   std::vector<vec<S, 2>> m_nail_points;
   build::frame_member<S> m_sill, m_beam, m_left, m_right;
   build::panel<S> m_panel;
