@@ -27,8 +27,15 @@
 /// **Kinematics** turn node positions into the deformation d and its gradient dd/dx_node;
 /// the force on node n is then -P dd/dx_n for every kinematics, so that the force is the
 /// exact negative gradient of the energy E(d(x)) whenever the law has one.
+///
+/// A **damping policy** gives particles a viscous coefficient and/or springs a dashpot; an
+/// **integrator** advances particles over a range; an **envelope** gives a hysteretic law
+/// its two backbone sides and a **hysteresis rule** its unloading and reloading
+/// (laws/hysteresis.hpp). Each has a concept below and a check in `detail` that names the
+/// first missing member in a static_assert (docs/extending.md lists the members).
 
 #include "math/vector.hpp"
+#include "model/particles.hpp"
 
 #include <array>
 #include <concepts>
@@ -82,6 +89,62 @@ concept Kinematics =
       { K::template stiffness_matrix<S, D>(ref, x, S(1)) };
     };
 
+template <class P, class S>
+concept Damping =
+    requires { typename P::template params<S>; } &&
+    requires(const typename P::template params<S>& p, S x) {
+      { P::per_particle } -> std::convertible_to<bool>;
+      { P::per_spring } -> std::convertible_to<bool>;
+      P::validate(p);
+    } &&
+    (!P::per_particle || requires(const typename P::template params<S>& p, S x) {
+      { P::particle_coefficient(p, x, x) } -> std::convertible_to<S>;
+    }) &&
+    (!P::per_spring || requires(const typename P::template params<S>& p, S x) {
+      { P::spring_coefficient(p, x, x) } -> std::convertible_to<S>;
+    });
+
+namespace detail {
+template <class I>
+constexpr bool integrator_has_before_forces() {
+  if constexpr (requires { I::has_before_forces; })
+    return I::has_before_forces;
+  else
+    return true;
+}
+}  // namespace detail
+
+template <class I, class S, int D>
+concept Integrator =
+    requires { { I::forces_at_end } -> std::convertible_to<bool>; } &&
+    requires(particle_set<S, D>& p, S dt, std::size_t b, std::size_t e) {
+      I::template after_forces<true>(p, dt, b, e);
+      I::template after_forces<false>(p, dt, b, e);
+    } &&
+    (!detail::integrator_has_before_forces<I>() ||
+     requires(particle_set<S, D>& p, S dt, std::size_t b, std::size_t e) {
+       I::template before_forces<true>(p, dt, b, e);
+       I::template before_forces<false>(p, dt, b, e);
+     });
+
+/// An envelope: params, validation, and its two sides as backbones (magnitudes).
+template <class E, class S>
+concept Envelope = requires { typename E::template params<S>; { E::can_break } -> std::convertible_to<bool>; } &&
+                   requires(const typename E::template params<S>& p) {
+                     E::validate(p);
+                     E::positive(p);
+                     E::negative(p);
+                   };
+
+/// A hysteresis rule on the sides of envelope Env: history, validation, the force.
+template <class R, class Env, class S>
+concept HysteresisRule =
+    Envelope<Env, S> && requires { typename R::template state<S>; { R::elastic } -> std::convertible_to<bool>; } &&
+    requires(const typename Env::template params<S>& p, typename R::template state<S>& st, S d) {
+      R::validate(Env::positive(p), Env::negative(p));
+      { R::force(Env::positive(p), Env::negative(p), st, d) } -> std::convertible_to<S>;
+    };
+
 /// A spring type is the pair kinematics x law.
 template <class Kin, class Lw>
 struct spring {
@@ -113,6 +176,98 @@ constexpr bool check_law() {
       },
       "edem law: missing `static law_response<S> evaluate(const params<S>&, state<S>&, S d)`");
   return Law<L, S>;
+}
+
+template <class P, class S>
+constexpr bool check_damping() {
+  static_assert(requires { typename P::template params<S>; },
+                "edem damping policy: missing nested `template <class S> struct params`");
+  static_assert(requires {
+    { P::per_particle } -> std::convertible_to<bool>;
+    { P::per_spring } -> std::convertible_to<bool>;
+  }, "edem damping policy: missing `static constexpr bool per_particle` or `per_spring`");
+  static_assert(requires(const typename P::template params<S>& p) { P::validate(p); },
+                "edem damping policy: missing `static void validate(const params<S>&)`");
+  if constexpr (requires { requires P::per_particle; })
+    static_assert(
+        requires(const typename P::template params<S>& p, S x) {
+          { P::particle_coefficient(p, x, x) } -> std::convertible_to<S>;
+        },
+        "edem damping policy: per_particle is set but `static S particle_coefficient(const "
+        "params<S>&, S m, S k)` is missing");
+  if constexpr (requires { requires P::per_spring; })
+    static_assert(
+        requires(const typename P::template params<S>& p, S x) {
+          { P::spring_coefficient(p, x, x) } -> std::convertible_to<S>;
+        },
+        "edem damping policy: per_spring is set but `static S spring_coefficient(const "
+        "params<S>&, S m_eff, S k0)` is missing");
+  return Damping<P, S>;
+}
+
+template <class I, class S, int D>
+constexpr bool check_integrator() {
+  static_assert(requires { { I::forces_at_end } -> std::convertible_to<bool>; },
+                "edem integrator: missing `static constexpr bool forces_at_end`");
+  static_assert(
+      requires(particle_set<S, D>& p, S dt, std::size_t b, std::size_t e) {
+        I::template after_forces<true>(p, dt, b, e);
+        I::template after_forces<false>(p, dt, b, e);
+      },
+      "edem integrator: missing `template <bool Damped, class S, int D> static void "
+      "after_forces(particle_set<S, D>&, S dt, std::size_t begin, std::size_t end)`");
+  if constexpr (integrator_has_before_forces<I>())
+    static_assert(
+        requires(particle_set<S, D>& p, S dt, std::size_t b, std::size_t e) {
+          I::template before_forces<true>(p, dt, b, e);
+          I::template before_forces<false>(p, dt, b, e);
+        },
+        "edem integrator: missing `template <bool Damped, class S, int D> static void "
+        "before_forces(particle_set<S, D>&, S dt, std::size_t begin, std::size_t end)` (or "
+        "declare `static constexpr bool has_before_forces = false`)");
+  return Integrator<I, S, D>;
+}
+
+template <class E, class S>
+constexpr bool check_envelope() {
+  static_assert(requires { typename E::template params<S>; },
+                "edem envelope: missing nested `template <class S> struct params`");
+  static_assert(requires { { E::can_break } -> std::convertible_to<bool>; },
+                "edem envelope: missing `static constexpr bool can_break`");
+  static_assert(requires(const typename E::template params<S>& p) { E::validate(p); },
+                "edem envelope: missing `static void validate(const params<S>&)`");
+  static_assert(
+      requires(const typename E::template params<S>& p) {
+        E::positive(p);
+        E::negative(p);
+      },
+      "edem envelope: missing `static Side positive(const params<S>&)` or `negative` (the "
+      "two sides as backbones)");
+  return Envelope<E, S>;
+}
+
+template <class R, class Env, class S>
+constexpr bool check_rule() {
+  static_assert(check_envelope<Env, S>());
+  static_assert(requires { typename R::template state<S>; },
+                "edem hysteresis rule: missing nested `template <class S> struct state` (may "
+                "be empty)");
+  static_assert(requires { { R::elastic } -> std::convertible_to<bool>; },
+                "edem hysteresis rule: missing `static constexpr bool elastic`");
+  static_assert(
+      requires(const typename Env::template params<S>& p) {
+        R::validate(Env::positive(p), Env::negative(p));
+      },
+      "edem hysteresis rule: missing `static void validate(const Pos& positive, const Neg& "
+      "negative)`");
+  static_assert(
+      requires(const typename Env::template params<S>& p, typename R::template state<S>& st,
+               S d) {
+        { R::force(Env::positive(p), Env::negative(p), st, d) } -> std::convertible_to<S>;
+      },
+      "edem hysteresis rule: missing `static S force(const Pos& positive, const Neg& "
+      "negative, state<S>&, S d)`");
+  return HysteresisRule<R, Env, S>;
 }
 
 template <class K, class S, int D>

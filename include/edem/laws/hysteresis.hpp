@@ -121,14 +121,8 @@ void require_below_initial_line(const char* rule, const char* side, const B& b) 
 }
 }  // namespace detail
 
-/// An envelope: params, validation, and its two sides as backbones (magnitudes).
-template <class E, class S>
-concept Envelope = requires { typename E::template params<S>; { E::can_break } -> std::convertible_to<bool>; } &&
-                   requires(const typename E::template params<S>& p) {
-                     E::validate(p);
-                     E::positive(p);
-                     E::negative(p);
-                   };
+/// Envelopes and rules are checked by the Envelope and HysteresisRule concepts
+/// (concepts.hpp), with a readable message for a missing member (detail::check_rule).
 
 /// Nonlinear elastic on the envelope (no hysteresis): the paper's monotonic tests.
 struct monotonic {
@@ -270,7 +264,8 @@ struct hysteretic {
 
   template <class S>
   static void validate(const params<S>& p) {
-    static_assert(Envelope<Env, S>, "edem::hysteretic: Env is not an envelope");
+    static_assert(detail::check_rule<Rule, Env, S>(),
+                  "edem::hysteretic: Env is not an envelope or Rule not a hysteresis rule");
     Env::validate(p);
     Rule::validate(Env::positive(p), Env::negative(p));
   }

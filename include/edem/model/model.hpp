@@ -59,6 +59,8 @@ class model {
   static_assert(sizeof...(Springs) > 0, "edem::model: give at least one spring type");
   static_assert(detail::all_distinct<Springs...>(),
                 "edem::model: each spring type may appear only once in the list");
+  static_assert(detail::check_damping<Damping, S>(), "edem::model: not a damping policy");
+  static_assert(detail::check_integrator<Integrator, S, D>(), "edem::model: not an integrator");
 
  public:
   using scalar = S;
@@ -408,10 +410,7 @@ class model {
 
   /// False for integrators that declare `has_before_forces = false` (nothing to do there).
   static constexpr bool integrator_moves_before_forces() {
-    if constexpr (requires { Integrator::has_before_forces; })
-      return Integrator::has_before_forces;
-    else
-      return true;
+    return detail::integrator_has_before_forces<Integrator>();
   }
 
   /// Threads for this model's parallel phases: m_threads when the model is large enough
