@@ -267,13 +267,13 @@ class model {
 
   /// Upper bound on the highest natural circular frequency [rad/s] by Gershgorin's theorem
   /// on M^-1 K, K assembled from each spring's largest stiffness at the current geometry.
-  /// Rows of fixed and prescribed coordinates are left out (they are not unknowns).
+  /// Rows and columns of fixed and prescribed coordinates are left out (not unknowns).
   /// Only the material stiffness enters: the geometric stiffness of prestressed springs
   /// (P/L for axial, M d2theta/dx2 for angular) is left out, which is negligible at timber
 
   /// Upper bound on the highest natural circular frequency [rad/s] by Gershgorin's theorem
   /// on M^-1 K, K assembled from each spring's largest stiffness at the current geometry.
-  /// Rows of fixed and prescribed coordinates are left out (they are not unknowns).
+  /// Rows and columns of fixed and prescribed coordinates are left out (not unknowns).
   /// Only the material stiffness enters: the geometric stiffness of prestressed springs
   /// (P/L for axial, M d2theta/dx2 for angular) is left out, which is negligible at timber
   /// strains but means a strongly prestressed model can exceed the estimate.

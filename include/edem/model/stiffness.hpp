@@ -17,8 +17,9 @@
 namespace edem::detail {
 
 /// omega_max [rad/s] <= max over unconstrained rows r of sum_c |K_rc| / m_r, K assembled
-/// from each intact spring's largest stiffness at the current geometry; rows with
-/// constrained[r] != 0 are left out (they are not unknowns).
+/// from each intact spring's largest stiffness at the current geometry, on the unknowns
+/// only: rows and columns with constrained[r] != 0 are left out (a fixed or prescribed
+/// coordinate is not an unknown, so the bound is Gershgorin's on M_ff^-1 K_ff).
 template <class S, int D, class Stores>
 S omega_max_estimate(const particle_set<S, D>& p, const Stores& stores,
                      const std::vector<std::uint8_t>& constrained) {
@@ -35,8 +36,14 @@ S omega_max_estimate(const particle_set<S, D>& p, const Stores& stores,
       for (std::size_t a = 0; a < St::n_nodes; ++a)
         for (int k = 0; k < D; ++k) {
           const auto r = static_cast<Eigen::Index>(a) * D + k;
-          row[p.offset(st.nodes[s][a]) + static_cast<std::size_t>(k)] +=
-              Ke.row(r).cwiseAbs().sum();
+          S sum = S(0);
+          for (std::size_t b = 0; b < St::n_nodes; ++b)
+            for (int l = 0; l < D; ++l) {
+              if (constrained[p.offset(st.nodes[s][b]) + static_cast<std::size_t>(l)]) continue;
+              using std::abs;
+              sum += abs(Ke(r, static_cast<Eigen::Index>(b) * D + l));
+            }
+          row[p.offset(st.nodes[s][a]) + static_cast<std::size_t>(k)] += sum;
         }
     }
   };
