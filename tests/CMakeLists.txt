@@ -2,12 +2,12 @@
 include(doctest)  # doctest_discover_tests(); found via doctest's CMake package directory
 
 # ---------------------------------------------------------------- unit tests
-# Every tests/**/*.cpp except main.cpp and the static/ and package/ trees (built separately).
+# Every tests/**/*.cpp except main.cpp and the static/, package/ and odr/ trees (built separately).
 file(GLOB_RECURSE _edem_all_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 set(edem_test_sources "")
 foreach(src IN LISTS _edem_all_test_sources)
   file(RELATIVE_PATH rel "${CMAKE_CURRENT_SOURCE_DIR}" "${src}")
-  if(NOT rel STREQUAL "main.cpp" AND NOT rel MATCHES "^(static|package)/")
+  if(NOT rel STREQUAL "main.cpp" AND NOT rel MATCHES "^(static|package|odr)/")
     list(APPEND edem_test_sources "${src}")
   endif()
 endforeach()
@@ -43,6 +43,19 @@ edem_target_warnings(docs_snippets)
 edem_target_speed(docs_snippets)
 add_test(NAME docs.snippets COMMAND docs_snippets)
 set_tests_properties(docs.snippets PROPERTIES LABELS docs)
+
+# ---------------------------------------------------------------- OpenMP and serial in one program
+# odr/: the same model type instantiated in a unit built with OpenMP and in one without,
+# linked together (detail/parallel.hpp's inline namespaces keep the two apart).
+if(EDEM_HAVE_OPENMP)
+  add_executable(edem_odr_test odr/odr_main.cpp odr/odr_omp.cpp odr/odr_serial.cpp)
+  target_link_libraries(edem_odr_test PRIVATE edem::edem ${OpenMP_CXX_LIBRARIES})
+  set_source_files_properties(odr/odr_omp.cpp PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
+  edem_target_warnings(edem_odr_test)
+  edem_target_speed(edem_odr_test)
+  add_test(NAME odr.openmp_and_serial COMMAND edem_odr_test)
+  set_tests_properties(odr.openmp_and_serial PROPERTIES LABELS unit ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+endif()
 
 # ---------------------------------------------------------------- compile-time checks
 add_subdirectory(static)

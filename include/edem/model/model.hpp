@@ -16,6 +16,7 @@
 /// need it), the non-finite check (nonfinite.hpp) and fracture bookkeeping (fracture.hpp).
 
 #include "../concepts.hpp"
+#include "../detail/parallel.hpp"
 #include "../detail/require.hpp"
 #include "../detail/type_list.hpp"
 #include "assembly/common.hpp"
@@ -51,6 +52,7 @@ template <class S, int D>
 struct damping_coefficients;
 }  // namespace detail
 
+EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.hpp)
 template <class S, int D, class Damping, class Integrator, class... Springs>
 class model {
   static_assert(std::is_floating_point_v<S> || !std::is_integral_v<S>,
@@ -481,4 +483,5 @@ class model {
   detail::fracture_links<sizeof...(Springs)> m_links;
 };
 
+EDEM_PARALLEL_NAMESPACE_END
 }  // namespace edem

@@ -8,6 +8,7 @@
 /// interior particle along its row and along its column. The damping (C/m = 0.001 1/s)
 /// and dt (0.002 s) of the benchmark are the model's, chosen by the caller.
 
+#include "../detail/parallel.hpp"
 #include "../kinematics/angular.hpp"
 #include "../kinematics/axial.hpp"
 #include "../laws/linear.hpp"
@@ -21,6 +22,7 @@
 #include <vector>
 
 namespace edem::specimens {
+EDEM_PARALLEL_NAMESPACE_BEGIN  // holds models (detail/parallel.hpp)
 
 /// Order in which the lattice's springs are stored (a benchmark variable: it decides how
 /// scattered the kernel's reads of particle data are).
@@ -89,4 +91,5 @@ std::size_t build_benchmark_lattice(Model& m, int n, std::uint32_t seed = 42,
   return bonds.size() + angles.size();
 }
 
+EDEM_PARALLEL_NAMESPACE_END
 }  // namespace edem::specimens

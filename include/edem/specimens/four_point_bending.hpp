@@ -35,6 +35,7 @@
 /// Converged when the mid-span deflection's spread over the last `window` (default two
 /// periods of the first mode) is below `tolerance` x its mean.
 
+#include "../detail/parallel.hpp"
 #include "../build/frame_member.hpp"
 #include "../damping/particle_viscous.hpp"
 #include "../detail/require.hpp"
@@ -54,6 +55,7 @@
 #include <vector>
 
 namespace edem::specimens {
+EDEM_PARALLEL_NAMESPACE_BEGIN  // holds models (detail/parallel.hpp)
 
 template <class S = double>
 struct four_point_bending_params {
@@ -338,4 +340,5 @@ kb_calibration<S> calibrate_kb(four_point_bending_params<S> p, const std::vector
   return c;
 }
 
+EDEM_PARALLEL_NAMESPACE_END
 }  // namespace edem::specimens

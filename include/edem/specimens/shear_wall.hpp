@@ -78,6 +78,7 @@
 /// Every fracture: order, step, time, A's displacement, the load, kind (nail or joint), id
 /// (index into `nails()` / `joints()`), member, position.
 
+#include "../detail/parallel.hpp"
 #include "../analysis/characteristic_values.hpp"
 #include "../analysis/envelope.hpp"
 #include "../build/frame_member.hpp"
@@ -113,6 +114,7 @@
 #include <vector>
 
 namespace edem::specimens {
+EDEM_PARALLEL_NAMESPACE_BEGIN  // holds models (detail/parallel.hpp)
 
 /// How the column ends bear on the sill and under the beam (see the file comment).
 enum class wall_bearing {
@@ -736,4 +738,5 @@ inline shear_wall_result run_shear_wall(
   return run_shear_wall(p, on_sample, on_failure);
 }
 
+EDEM_PARALLEL_NAMESPACE_END
 }  // namespace edem::specimens

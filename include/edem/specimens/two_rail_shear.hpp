@@ -39,6 +39,7 @@
 /// the input G. Compare with the lattice relation kg = t (a^2 + b^2) / (2 a b) (= t for
 /// square cells).
 
+#include "../detail/parallel.hpp"
 #include "../build/panel.hpp"
 #include "../damping/particle_viscous.hpp"
 #include "../detail/require.hpp"
@@ -59,6 +60,7 @@
 #include <vector>
 
 namespace edem::specimens {
+EDEM_PARALLEL_NAMESPACE_BEGIN  // holds models (detail/parallel.hpp)
 
 template <class S = double>
 struct two_rail_shear_params {
@@ -375,4 +377,5 @@ kg_calibration<S> calibrate_kg(two_rail_shear_params<S> p, const std::vector<S>&
   return c;
 }
 
+EDEM_PARALLEL_NAMESPACE_END
 }  // namespace edem::specimens

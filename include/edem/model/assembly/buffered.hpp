@@ -11,6 +11,7 @@
 #include <cstddef>
 
 namespace edem::detail {
+EDEM_PARALLEL_NAMESPACE_BEGIN
 
 struct buffered_assembly {
   /// Builds every store's incidence lists and slots.
@@ -53,4 +54,5 @@ struct buffered_assembly {
   }
 };
 
+EDEM_PARALLEL_NAMESPACE_END
 }  // namespace edem::detail

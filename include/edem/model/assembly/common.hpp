@@ -33,6 +33,7 @@ enum class assembly {
 };
 
 namespace detail {
+EDEM_PARALLEL_NAMESPACE_BEGIN
 
 /// Springs or particles per scheduled block (a block is the unit of work split).
 inline constexpr std::size_t block_size = 256;
@@ -65,5 +66,6 @@ inline std::pair<std::size_t, std::size_t> share(std::size_t blocks, std::size_t
   return {blocks * tid / team, blocks * (tid + 1) / team};
 }
 
+EDEM_PARALLEL_NAMESPACE_END
 }  // namespace detail
 }  // namespace edem

@@ -14,6 +14,7 @@
 #include <vector>
 
 namespace edem::detail {
+EDEM_PARALLEL_NAMESPACE_BEGIN
 
 template <class S, int D>
 class force_assembly {
@@ -77,4 +78,5 @@ class force_assembly {
   std::vector<std::size_t> m_part_bounds{0, 0};  ///< scatter assembly: the parts' particles
 };
 
+EDEM_PARALLEL_NAMESPACE_END
 }  // namespace edem::detail

@@ -12,6 +12,7 @@
 #include <vector>
 
 namespace edem::detail {
+EDEM_PARALLEL_NAMESPACE_BEGIN
 
 struct scatter_assembly {
   /// More than 1/max_staged_fraction of the springs staged (shared by parts or in short
@@ -114,4 +115,5 @@ struct scatter_assembly {
   }
 };
 
+EDEM_PARALLEL_NAMESPACE_END
 }  // namespace edem::detail
