@@ -7,19 +7,16 @@
 ///                              edem::spring<edem::angular, edem::linear>>;
 ///
 /// Everything that varies by type is a template argument, so the step is a fixed sequence
-/// of inlined loops: no virtual call and no branch on spring type inside a loop.
-/// Driven nodes, nodal loads and their time functions are per-node (a handful per model)
-/// and use std::function; nothing per spring does. The pieces of the step live in their
-/// own headers (docs/architecture.md section 4): the force assemblies (assembly/),
-/// supports (constraints.hpp), loads (loads.hpp), the stable time step (stiffness.hpp),
-/// damping coefficients (damping_coefficients.hpp, included by the damping policies that
-/// need it), the non-finite check (nonfinite.hpp) and fracture bookkeeping (fracture.hpp).
+/// of inlined loops: no virtual call, no branch on spring type inside a loop. The step's
+/// machinery has its own headers (docs/architecture.md sections 3, 4): assembly/,
+/// constraints, loads, stiffness, damping_coefficients, nonfinite, fracture.
 
 #include "../concepts.hpp"
 #include "../detail/parallel.hpp"
 #include "../detail/require.hpp"
 #include "../detail/type_list.hpp"
 #include "assembly/common.hpp"
+#include "checks.hpp"
 #include "assembly/force_assembly.hpp"
 #include "constraints.hpp"
 #include "events.hpp"
@@ -30,10 +27,7 @@
 #include "spring_store.hpp"
 #include "stiffness.hpp"
 
-#include <Eigen/Core>
-
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -125,10 +119,8 @@ class model {
   void link_fracture(std::size_t k_a, std::size_t k_b) {
     static_assert(store_index<SpringA> < sizeof...(Springs) && store_index<SpringB> < sizeof...(Springs),
                   "edem::model::link_fracture: a spring type is not in the model's spring list");
-    detail::require(k_a < springs<SpringA>().size(), "fracture link: first spring index", k_a,
-                    "an index in [0, " + std::to_string(springs<SpringA>().size()) + ")");
-    detail::require(k_b < springs<SpringB>().size(), "fracture link: second spring index", k_b,
-                    "an index in [0, " + std::to_string(springs<SpringB>().size()) + ")");
+    detail::check_index(k_a, springs<SpringA>().size(), "fracture link: first spring index");
+    detail::check_index(k_b, springs<SpringB>().size(), "fracture link: second spring index");
     m_links.link(store_index<SpringA>, k_a, store_index<SpringB>, k_b);
   }
 
@@ -172,10 +164,9 @@ class model {
   /// Gravitational acceleration [m/s^2] acting on every particle (m g).
   void set_gravity(const vector& g) { m_loads.set_gravity(g); }
 
-  /// Uniform base excitation in relative coordinates: every particle receives the inertial
-  /// force -m a_g(t) [N], a_g in m/s^2 (a time function, e.g. an interpolated record).
-  /// Positions and velocities are then relative to the moving ground, so fixed supports
-  /// stay fixed and damping acts on relative velocity. An empty function removes it.
+  /// Uniform base excitation in relative coordinates: every particle receives -m a_g(t) [N],
+  /// a_g in m/s^2; positions and velocities are relative to the moving ground (supports stay
+  /// fixed, damping acts on relative velocity). An empty function removes it.
   void set_ground_acceleration(std::function<vector(S)> a_g) {
     m_loads.set_ground_acceleration(std::move(a_g));
   }
@@ -201,11 +192,9 @@ class model {
   }
   [[nodiscard]] assembly assembly_mode() const { return m_assembler.mode(); }
 
-  /// Threads for the step's parallel phases (OpenMP; 1 = serial, the default). Results
-  /// do not depend on it, in either assembly. Without OpenMP any value runs serially.
-  /// Models with fewer than `min_springs` springs step on one thread anyway (a fork and
-  /// two barriers per step cost more than they save on small models; see
-  /// default_parallel_min_springs).
+  /// Threads for the step's parallel phases (OpenMP; 1 = serial, the default; without
+  /// OpenMP any value runs serially). Results do not depend on it, in either assembly.
+  /// Models with fewer than `min_springs` springs step on one thread anyway.
   void set_threads(int threads, std::size_t min_springs = default_parallel_min_springs) {
     detail::require(threads >= 1, "thread count", threads, ">= 1");
     m_threads = threads;
@@ -239,21 +228,16 @@ class model {
   [[nodiscard]] const damping_params& damping() const { return m_damping; }
 
   /// The supports and loads as numbers, for fingerprints (io/checkpoint.hpp): calls
-  /// put(kind, particle, coordinate, value) for every fixed ('f', value: the position),
-  /// prescribed ('p', 0), roller ('r' below_max / 'R' above_min, the bound) coordinate and
-  /// every nodal load component ('l', or 'L' with a time factor: the force), in the order
-  /// they were added, then gravity ('g', particle -1) and 'a' (-1, -1, 1 or 0) for whether a
-  /// ground acceleration is set. Time functions are code: only their presence shows.
+  /// put(kind, particle, coordinate, value) per constraint_set::describe, then
+  /// load_set::describe. Time functions are code: only their presence shows.
   template <class Put>
   void describe_setup(Put&& put) const {
     m_constraints.describe(put);
     m_loads.describe(put);
   }
 
-  /// The clock and fracture count of a run, for checkpoint/restart (io/checkpoint.hpp):
-  /// together with the particle arrays and the spring stores' state, broken and force
-  /// arrays it is the whole mutable state of a model (loads and prescribed motions are
-  /// functions of time, constraints are part of the build).
+  /// The clock and fracture count, for checkpoint/restart (io/checkpoint.hpp): with the
+  /// particle arrays and the stores' state, broken and force arrays, the whole mutable state.
   struct clock_state {
     std::uint64_t step = 0;
     S time = S(0);
@@ -274,11 +258,8 @@ class model {
   /// (P/L for axial, M d2theta/dx2 for angular) is left out, which is negligible at timber
 
   /// Upper bound on the highest natural circular frequency [rad/s] by Gershgorin's theorem
-  /// on M^-1 K, K assembled from each spring's largest stiffness at the current geometry.
-  /// Rows and columns of fixed and prescribed coordinates are left out (not unknowns).
-  /// Only the material stiffness enters: the geometric stiffness of prestressed springs
-  /// (P/L for axial, M d2theta/dx2 for angular) is left out, which is negligible at timber
-  /// strains but means a strongly prestressed model can exceed the estimate.
+  /// on M^-1 K of the free coordinates (stiffness.hpp; docs/method.md section 2.4). Only the
+  /// material stiffness enters: a strongly prestressed model can exceed the estimate.
   [[nodiscard]] S omega_max_estimate() const {
     return detail::omega_max_estimate(m_particles, m_stores,
                                       m_constraints.constrained_dofs(m_particles.x.size()));
@@ -291,8 +272,7 @@ class model {
     return w > S(0) ? S(2) / w : std::numeric_limits<S>::infinity();
   }
 
-  /// Kinetic energy [J] from the stored velocities (half-step velocities for central
-  /// difference: use it for balances with that in mind).
+  /// Kinetic energy [J] from the stored velocities (central difference: half-step ones).
   [[nodiscard]] S kinetic_energy() const {
     S e = S(0);
     for (std::size_t r = 0; r < m_particles.v.size(); ++r)
@@ -316,7 +296,7 @@ class model {
     constexpr bool damped = Damping::per_particle;
     const S t_forces = Integrator::forces_at_end ? m_time + m_dt : m_time;
 
-    if constexpr (integrator_moves_before_forces()) {
+    if constexpr (detail::integrator_has_before_forces<Integrator>()) {
       m_assembler.for_particle_blocks(m_particles.mass.size(), [&](std::size_t b, std::size_t e) {
         Integrator::template before_forces<damped>(m_particles, m_dt, b, e);
       });
@@ -363,11 +343,9 @@ class model {
     compute_forces(m_time);
   }
 
-  /// Builds now what the first step after a change builds anyway: damping coefficients,
-  /// the stable time-step check (throws std::domain_error for an unstable dt), incidence
-  /// lists and buffers, the loads' order. Does nothing when nothing changed; after
-  /// add_load only the loads are re-sorted. Call it to get the dt error up front, or
-  /// before restoring a checkpoint (io/checkpoint.hpp).
+  /// Builds now what the first step after a change builds anyway (damping coefficients,
+  /// the stable-dt check: std::domain_error, assembly data, the loads' order); after
+  /// add_load only the loads are re-sorted. For the dt error up front, or before a restore.
   void prepare() {
     if (!m_dirty) {  // springs added to a store directly (springs<S>().add) count too
       std::size_t total = 0;
@@ -380,39 +358,23 @@ class model {
       m_loads.sort_new(m_particles, m_time, Integrator::forces_at_end);
   }
 
-  /// Default of set_threads' min_springs: below it a fork and two barriers per step cost
-  /// more than they save (BM_lattice_step_threads, bench/README.md).
+  /// Default of set_threads' min_springs (BM_lattice_step_threads, bench/README.md).
   static constexpr std::size_t default_parallel_min_springs = 8192;
 
  private:
   void check_particle(index_t i, const char* what) const {
-    detail::require(i >= 0 && i < m_particles.size(), what, i,
-                    "an index in [0, " + std::to_string(m_particles.size()) + ")");
+    detail::check_particle(i, m_particles.size(), what);
   }
-  void check_dof(index_t i, int k) const {
-    check_particle(i, "constrained particle index");
-    detail::require(k >= 0 && k < D, "coordinate index", k,
-                    "0.." + std::to_string(D - 1));
-  }
+  void check_dof(index_t i, int k) const { detail::check_dof<D>(i, k, m_particles.size()); }
   template <class Spring>
   void check_nodes(const typename store_type<Spring>::nodes_type& nodes) const {
-    for (std::size_t a = 0; a < nodes.size(); ++a) {
-      check_particle(nodes[a], "spring node index");
-      for (std::size_t b = 0; b < a; ++b)
-        detail::require(nodes[a] != nodes[b], "spring node index (repeated)", nodes[a],
-                        "distinct nodes in one spring");
-    }
+    detail::check_nodes(nodes, m_particles.size());
   }
   template <class Spring>
   auto gather_initial(const typename store_type<Spring>::nodes_type& nodes) const {
     std::array<vector, store_type<Spring>::n_nodes> x;
     for (std::size_t a = 0; a < nodes.size(); ++a) x[a] = m_particles.position(nodes[a]);
     return x;
-  }
-
-  /// False for integrators that declare `has_before_forces = false` (nothing to do there).
-  static constexpr bool integrator_moves_before_forces() {
-    return detail::integrator_has_before_forces<Integrator>();
   }
 
   /// Threads for this model's parallel phases: m_threads when the model is large enough
