@@ -59,7 +59,11 @@ TEST_CASE_TEMPLATE("piecewise_linear: every segment and continuation", S, float,
   CHECK(force(frac, std::nextafter(frac.d[3], S(0))) == doctest::Approx(250.0).epsilon(1e-5));
   law::state<S> st{};
   CHECK(law::evaluate(frac, st, frac.d[3]).broken);
-  CHECK(law::evaluate(frac, st, S(1e-3)).force == S(0));
+  // past D_n too, with zero force (the store keeps the spring broken from the first report;
+  // the law keeps no broken flag)
+  const auto past = law::evaluate(frac, st, S(2) * frac.d[3]);
+  CHECK(past.broken);
+  CHECK(past.force == S(0));
   law::state<S> st2{};
   CHECK(law::evaluate(frac, st2, -frac.d[3]).broken);
   law::state<S> st3{};
