@@ -104,13 +104,14 @@ TEST_CASE("bad constraints, loads, damping and dt are rejected") {
 
 TEST_CASE("a dt above the stable limit throws unless the user opts out") {
   // two unit masses, k = 100 N/m, one fixed: omega = 10 rad/s; Gershgorin on the free
-  // particle's rows gives omega^2 <= 2k/m (row sum of [k -k]) -> dt limit 2/sqrt(200)
+  // coordinates (the fixed particle's rows and columns left out) gives omega^2 <= k/m
+  // exactly -> dt limit 2/sqrt(100) = 0.2 s, below dt = 0.5 s
   model2 m(0.5, {0.0});
   const auto a = m.add_particle(V(0, 0), 1.0);
   const auto b = m.add_particle(V(1, 0), 1.0);
   m.add<normal>({a, b}, {100.0});
   m.fix(a);
-  CHECK(m.stable_dt() == doctest::Approx(2.0 / std::sqrt(200.0)));
+  CHECK(m.stable_dt() == doctest::Approx(2.0 / std::sqrt(100.0)));
   expect_error<std::domain_error>([&] { m.step(); }, {"time step dt = 0.5", "stable limit"});
   CHECK(m.step_count() == 0);
   m.allow_unstable_dt();
