@@ -40,8 +40,8 @@ using slip_trilinear = edem::spring<edem::slip, edem::trilinear>;
 using axial_pentalinear = edem::spring<edem::axial, edem::pentalinear>;
 
 template <class S, class Normal = axial_linear, class Rotational = angular_linear>
-using lattice_model = edem::model<S, 2, edem::mass_proportional, edem::central_difference,
-                                  Normal, Rotational>;
+using lattice_model =
+    edem::model<S, 2, edem::mass_proportional, edem::central_difference, Normal, Rotational>;
 
 struct lattice_options {
   int n = 16;
@@ -53,8 +53,8 @@ struct lattice_options {
 template <class S, class Normal = axial_linear, class Rotational = angular_linear>
 lattice_model<S, Normal, Rotational> make_lattice(const lattice_options& o, std::size_t& springs) {
   lattice_model<S, Normal, Rotational> m(S(0.002), {S(0.001)});
-  springs = edem::specimens::build_benchmark_lattice<decltype(m), Normal, Rotational>(
-      m, o.n, 42, o.order);
+  springs = edem::specimens::build_benchmark_lattice<decltype(m), Normal, Rotational>(m, o.n, 42,
+                                                                                      o.order);
   m.set_threads(o.threads);
   m.set_assembly(o.assembly);
   return m;
@@ -164,7 +164,8 @@ void BM_fracture_observer(benchmark::State& state) {
   } else {
     edem::fracture_recorder<double> recorder;
     time_steps(state, m, springs, recorder);
-    if (!recorder.events.empty()) state.SkipWithError("a spring broke in the no-fracture benchmark");
+    if (!recorder.events.empty())
+      state.SkipWithError("a spring broke in the no-fracture benchmark");
   }
 }
 
@@ -202,9 +203,10 @@ void BM_kernel_lattice(benchmark::State& state) {
   lattice_options o;
   o.n = static_cast<int>(state.range(0));
   std::size_t springs = 0;
-  auto m = make_lattice<double, axial_linear,
-                        std::conditional_t<std::is_same_v<Spring, angular_libm>, angular_libm,
-                                           angular_linear>>(o, springs);
+  auto m = make_lattice<
+      double, axial_linear,
+      std::conditional_t<std::is_same_v<Spring, angular_libm>, angular_libm, angular_linear>>(
+      o, springs);
   time_kernel<decltype(m), Spring>(state, m);
 }
 
@@ -225,12 +227,12 @@ void BM_kernel_joint(benchmark::State& state) {
     for (int i = 0; i < n; ++i) {
       if constexpr (std::is_same_v<Spring, slip_trilinear>) {
         const auto p = edem::paper::cn50<double>();  // D2 15 mm, D3 25 mm
-        amplitude = 0.006;                            // slip <= 2 sqrt2 6 mm = 17 mm < D3
+        amplitude = 0.006;                           // slip <= 2 sqrt2 6 mm = 17 mm < D3
         if (i + 1 < n) m.template add<Spring>({id(i, j), id(i + 1, j)}, p);
         if (j + 1 < n) m.template add<Spring>({id(i, j), id(i, j + 1)}, p);
       } else {
         const auto p = edem::paper::c120<double>();  // D3 18 mm tension, D5 16 mm compression
-        amplitude = 0.004;                            // |d| <= 8 mm
+        amplitude = 0.004;                           // |d| <= 8 mm
         if (i + 1 < n) m.template add<Spring>({id(i, j), id(i + 1, j)}, p);
         if (j + 1 < n) m.template add<Spring>({id(i, j), id(i, j + 1)}, p);
       }
@@ -253,9 +255,9 @@ void BM_integrate(benchmark::State& state) {
     benchmark::DoNotOptimize(p.x.data());
   }
   state.counters["particles"] = static_cast<double>(p.size());
-  state.counters["ns_per_particle"] =
-      benchmark::Counter(static_cast<double>(p.size()),
-                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_particle"] = benchmark::Counter(
+      static_cast<double>(p.size()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 /// Bytes the model stores per spring and per particle, buffers included (assembly 0 scatter,
@@ -276,17 +278,17 @@ void BM_memory(benchmark::State& state) {
       return b;
     };
     const auto& p = m.particles();
-    const double particle_bytes = static_cast<double>(
-        bytes(p.x) + bytes(p.v) + bytes(p.f) + bytes(p.mass) + bytes(p.inv_mass) +
-        bytes(p.damping) + bytes(p.x0));
+    const double particle_bytes =
+        static_cast<double>(bytes(p.x) + bytes(p.v) + bytes(p.f) + bytes(p.mass) +
+                            bytes(p.inv_mass) + bytes(p.damping) + bytes(p.x0));
     double spring_bytes = 0;
     std::apply(
         [&](const auto&... st) {
           ((spring_bytes += static_cast<double>(
                 bytes(st.nodes) + bytes(st.reference) + bytes(st.params) + bytes(st.state) +
-                bytes(st.broken) + bytes(st.force) + bytes(st.dashpot) +
-                bytes(st.contribution) + bytes(st.incidence) + bytes(st.incidence_start) +
-                bytes(st.shared_out) + runs_bytes(st.part_runs) + runs_bytes(st.part_shared))),
+                bytes(st.broken) + bytes(st.force) + bytes(st.dashpot) + bytes(st.contribution) +
+                bytes(st.incidence) + bytes(st.incidence_start) + bytes(st.shared_out) +
+                runs_bytes(st.part_runs) + runs_bytes(st.part_shared))),
            ...);
         },
         m.stores());
@@ -326,12 +328,27 @@ BENCHMARK(BM_lattice_step_float)->Arg(16)->Arg(50)->Arg(158)->Arg(500);
 BENCHMARK(BM_lattice_step_libm_atan2)->Arg(16)->Arg(50)->Arg(158)->Arg(500);
 BENCHMARK(BM_lattice_step_buffered)->Arg(16)->Arg(50)->Arg(158)->Arg(500);
 BENCHMARK(BM_lattice_step_threads)
-    ->Args({16, 2, 0})->Args({50, 2, 0})->Args({158, 2, 0})->Args({500, 2, 0})
-    ->Args({16, 2, 1})->Args({50, 2, 1})->Args({158, 2, 1})->Args({500, 2, 1})->UseRealTime();
+    ->Args({16, 2, 0})
+    ->Args({50, 2, 0})
+    ->Args({158, 2, 0})
+    ->Args({500, 2, 0})
+    ->Args({16, 2, 1})
+    ->Args({50, 2, 1})
+    ->Args({158, 2, 1})
+    ->Args({500, 2, 1})
+    ->UseRealTime();
 BENCHMARK(BM_thread_speedup)->Arg(50)->Arg(158)->Arg(500)->UseManualTime();
-BENCHMARK(BM_lattice_order)->Args({158, 0, 1})->Args({158, 1, 1})->Args({158, 2, 1})
-    ->Args({500, 0, 1})->Args({500, 1, 1})->Args({500, 2, 1})
-    ->Args({158, 0, 2})->Args({158, 1, 2})->Args({158, 2, 2})->UseRealTime();
+BENCHMARK(BM_lattice_order)
+    ->Args({158, 0, 1})
+    ->Args({158, 1, 1})
+    ->Args({158, 2, 1})
+    ->Args({500, 0, 1})
+    ->Args({500, 1, 1})
+    ->Args({500, 2, 1})
+    ->Args({158, 0, 2})
+    ->Args({158, 1, 2})
+    ->Args({158, 2, 2})
+    ->UseRealTime();
 BENCHMARK(BM_kernel_lattice<axial_linear>)->Name("BM_kernel_axial_linear")->Arg(158);
 BENCHMARK(BM_kernel_lattice<angular_linear>)->Name("BM_kernel_angular_linear")->Arg(158);
 BENCHMARK(BM_kernel_lattice<angular_libm>)->Name("BM_kernel_angular_libm_atan2")->Arg(158);

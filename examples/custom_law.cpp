@@ -24,7 +24,6 @@
 
 #include <edem/concepts.hpp>
 #include <edem/damping/none.hpp>
-#include <edem_examples/cli.hpp>
 #include <edem/integrators/central_difference.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
@@ -32,6 +31,7 @@
 #include <edem/laws/linear.hpp>
 #include <edem/model/model.hpp>
 #include <edem/specimens/shear_wall.hpp>
+#include <edem_examples/cli.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -127,8 +127,8 @@ struct foschi_nail {
     const S x = std::min(abs(d), p.d_peak);
     const S a = p.k0 / p.p0;
     const S e = exp(-a * x);
-    const S rise = p.p0 * x + p.k1 * x * x / S(2) + (p.p0 + p.k1 * x) * e / a +
-                   p.k1 * e / (a * a) - p.p0 / a - p.k1 / (a * a);
+    const S rise = p.p0 * x + p.k1 * x * x / S(2) + (p.p0 + p.k1 * x) * e / a + p.k1 * e / (a * a) -
+                   p.p0 / a - p.k1 / (a * a);
     const S beyond = std::max(abs(d) - p.d_peak, S(0));
     const S peak = rising(p, p.d_peak);
     const S down_to = peak + (p.p_fail - peak) * beyond / (p.d_fail - p.d_peak);
@@ -156,10 +156,11 @@ double formula_N(double mm) {
 int run(int argc, char** argv) {
   double max_disp_mm = 200;
   edem_examples::cli cli("custom_law",
-                        "A user nail law (Foschi's curve) from scratch: checked against its\n"
-                        "formula, in a one-nail model, and in the paper's shear wall.",
-                        "results/custom_law");
-  cli.option("max-disp-mm", max_disp_mm, "drive of the wall's loading point [mm]", edem_examples::cli::greater(0));
+                         "A user nail law (Foschi's curve) from scratch: checked against its\n"
+                         "formula, in a one-nail model, and in the paper's shear wall.",
+                         "results/custom_law");
+  cli.option("max-disp-mm", max_disp_mm, "drive of the wall's loading point [mm]",
+             edem_examples::cli::greater(0));
   if (!cli.parse(argc, argv)) return 0;
   const auto law = cn50_foschi();
   foschi_nail::validate(law);
@@ -194,8 +195,9 @@ int run(int argc, char** argv) {
     const double slip_mm = (m.particles().position(b)[0] - m.particles().position(a)[0]) * 1e3;
     m.step(broke);
     if (broke.events.empty())
-      worst_model = std::max(worst_model, std::abs(m.springs<nail>().force[0] - formula_N(slip_mm)) /
-                                              std::max(1.0, formula_N(slip_mm)));
+      worst_model =
+          std::max(worst_model, std::abs(m.springs<nail>().force[0] - formula_N(slip_mm)) /
+                                    std::max(1.0, formula_N(slip_mm)));
   }
   if (broke.events.empty()) throw std::runtime_error("the one-nail model did not break");
   const auto& e = broke.events.front();
@@ -203,9 +205,10 @@ int run(int argc, char** argv) {
   const bool on_time = e.step + 1 >= 250000 && e.step <= 250001;
   if (worst_model > 1e-12 || !on_time)
     throw std::runtime_error("the one-nail model departs from the formula or breaks off time");
-  std::printf("one-nail model: force against the formula at every step, largest relative difference "
-              "%.2g; broke in step %llu at a slip of %.4f mm (Dfail 25 mm, 10 mm/s, dt 1e-5 s)\n",
-              worst_model, static_cast<unsigned long long>(e.step), e.deformation * 1e3);
+  std::printf(
+      "one-nail model: force against the formula at every step, largest relative difference "
+      "%.2g; broke in step %llu at a slip of %.4f mm (Dfail 25 mm, 10 mm/s, dt 1e-5 s)\n",
+      worst_model, static_cast<unsigned long long>(e.step), e.deformation * 1e3);
 
   // 3. the paper's wall with this nail law: the wall takes any law with its own parameters
   edem::specimens::shear_wall_params p;
@@ -218,11 +221,11 @@ int run(int argc, char** argv) {
         curve.row(s.displacement * 1e3, s.actual_angle, s.load * 1e-3);
       });
   curve.close();
-  std::printf("shear wall with Foschi nails: %llu steps, %zu failures", static_cast<unsigned long long>(r.steps),
-              r.failures.size());
+  std::printf("shear wall with Foschi nails: %llu steps, %zu failures",
+              static_cast<unsigned long long>(r.steps), r.failures.size());
   if (!r.failures.empty())
-    std::printf(", the first at (%.2f, %.2f) m at %.1f mm", r.failures.front().x, r.failures.front().y,
-                r.failures.front().displacement * 1e3);
+    std::printf(", the first at (%.2f, %.2f) m at %.1f mm", r.failures.front().x,
+                r.failures.front().y, r.failures.front().displacement * 1e3);
   std::printf("\n");
   try {
     const auto c = edem::specimens::evaluate(r, p);  // on the actual shear deformation angle
@@ -239,4 +242,6 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return edem_examples::guarded_main("custom_law", argc, argv, run); }
+int main(int argc, char** argv) {
+  return edem_examples::guarded_main("custom_law", argc, argv, run);
+}

@@ -60,14 +60,14 @@
 #include <edem_examples/wall_run.hpp>
 
 #include <edem/analysis/cyclic_envelope.hpp>
-#include <edem_examples/cli.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
-#include <edem_examples/json.hpp>
-#include <edem_examples/svg.hpp>
 #include <edem/laws/trilinear.hpp>
 #include <edem/loading/protocol.hpp>
 #include <edem/specimens/shear_wall.hpp>
+#include <edem_examples/cli.hpp>
+#include <edem_examples/json.hpp>
+#include <edem_examples/svg.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -87,13 +87,27 @@ using edem::specimens::shear_wall_sample;
 
 edem_examples::json_object cv_json(const edem::characteristic_values& c) {
   edem_examples::json_object s;
-  s.set("Pmax_kN", c.Pmax * 1e-3).set("d_Pmax_mm", c.d_Pmax * 1e3).set("Py_kN", c.Py * 1e-3)
-      .set("dy_mm", c.dy * 1e3).set("K_kN_per_mm", c.K * 1e-6).set("Pu_kN", c.Pu * 1e-3)
-      .set("du_mm", c.du * 1e3).set("du_from", std::string(edem::to_string(c.du_from)))
-      .set("dv_mm", c.dv * 1e3).set("mu", c.mu).set("Ds", c.Ds);
-  if (c.P_1_150) s.set("P1_150_kN", *c.P_1_150 * 1e-3); else s.set_null("P1_150_kN");
-  if (c.P_1_120) s.set("P1_120_kN", *c.P_1_120 * 1e-3); else s.set_null("P1_120_kN");
-  s.set("P0_kN", c.P0 * 1e-3).set("P0_from", std::string(edem::to_string(c.P0_from)))
+  s.set("Pmax_kN", c.Pmax * 1e-3)
+      .set("d_Pmax_mm", c.d_Pmax * 1e3)
+      .set("Py_kN", c.Py * 1e-3)
+      .set("dy_mm", c.dy * 1e3)
+      .set("K_kN_per_mm", c.K * 1e-6)
+      .set("Pu_kN", c.Pu * 1e-3)
+      .set("du_mm", c.du * 1e3)
+      .set("du_from", std::string(edem::to_string(c.du_from)))
+      .set("dv_mm", c.dv * 1e3)
+      .set("mu", c.mu)
+      .set("Ds", c.Ds);
+  if (c.P_1_150)
+    s.set("P1_150_kN", *c.P_1_150 * 1e-3);
+  else
+    s.set_null("P1_150_kN");
+  if (c.P_1_120)
+    s.set("P1_120_kN", *c.P_1_120 * 1e-3);
+  else
+    s.set_null("P1_120_kN");
+  s.set("P0_kN", c.P0 * 1e-3)
+      .set("P0_from", std::string(edem::to_string(c.P0_from)))
       .set("wall_ratio", c.wall_ratio);
   return s;
 }
@@ -111,7 +125,7 @@ struct options {
 /// position is the model's time; envelopes and energies are evaluated from the samples.)
 struct run_record {
   std::vector<shear_wall_sample> samples;  // the curve
-  std::vector<double> dpow;  // W, power of the particle dashpots at each sample
+  std::vector<double> dpow;                // W, power of the particle dashpots at each sample
   std::vector<shear_wall_failure> failures;
   /// The fields in the checkpoint, in order (edem_examples::record_writer / record_reader).
   template <class IO>
@@ -139,29 +153,31 @@ int run_wall(const options& o, const std::filesystem::path& out) {
     double peak = 0;
     for (const auto& st : o.protocol.steps) peak = std::max(peak, st.amplitude);
     peak = std::max(peak, o.protocol.final_push);
-    edem_examples::require_enough_steps(p.rate * 1e3,
-                                        static_cast<std::uint64_t>(peak / p.rate / wall.dt()), wall.dt());
+    edem_examples::require_enough_steps(
+        p.rate * 1e3, static_cast<std::uint64_t>(peak / p.rate / wall.dt()), wall.dt());
   }
   edem_examples::require_small_drag(wall, p.damping_h, p.rate * 1e3);
   edem::io::ensure_directory(out);
   run_record rec;
   if (ckpt.resuming()) {
     ckpt.resume(wall.model(), rec);
-    edem_examples::report_resume(ckpt.file(), wall.model(), rec.samples.size(), rec.failures.size(), 0);
+    edem_examples::report_resume(ckpt.file(), wall.model(), rec.samples.size(), rec.failures.size(),
+                                 0);
   }
   std::fprintf(stderr,
                "cyclic wall: %zu particles, %zu nails (%s), protocol %s: %zu cycles + push, "
                "%.0f mm of drive at %.1f mm/s = %.1f s, dt %.3g s, %llu steps\n",
                wall.particle_count(), wall.nails().size(),
                o.hysteresis ? "slip_pinching hysteresis" : "trilinear, no hysteresis",
-               o.protocol.name.c_str(), history.cycles().size() - (o.protocol.final_push > 0 ? 1 : 0),
+               o.protocol.name.c_str(),
+               history.cycles().size() - (o.protocol.final_push > 0 ? 1 : 0),
                history.duration() * p.rate * 1e3, p.rate * 1e3, history.duration(), wall.dt(),
                static_cast<unsigned long long>(total));
 
   // the files; a resumed run first writes them again up to the checkpoint
-  edem::io::csv_writer curve(out / "curve.csv", {"time_s", "drive_mm", "displacement_mm",
-                                                 "angle_rad", "load_kN", "drag_kN", "rocking_rad",
-                                                 "actual_angle_rad"});
+  edem::io::csv_writer curve(out / "curve.csv",
+                             {"time_s", "drive_mm", "displacement_mm", "angle_rad", "load_kN",
+                              "drag_kN", "rocking_rad", "actual_angle_rad"});
   const auto curve_row = [&](const shear_wall_sample& s) {
     curve.row(s.time, s.drive * 1e3, s.displacement * 1e3, s.angle, s.load * 1e-3, s.drag * 1e-3,
               s.rocking, s.actual_angle);
@@ -169,8 +185,8 @@ int run_wall(const options& o, const std::filesystem::path& out) {
   for (const auto& s : rec.samples) curve_row(s);
   curve.flush();
   edem_examples::failure_log fail_csv(out / "failures.csv",
-                                      "order,time_s,displacement_mm,load_kN,kind,id,member,x_m,y_m", true,
-                                      rec.failures);
+                                      "order,time_s,displacement_mm,load_kN,kind,id,member,x_m,y_m",
+                                      true, rec.failures);
   edem_examples::progress progress(total, 20, wall.model().step_count(), clock0);
   auto on_sample = [&](const Wall& w, const shear_wall_sample& s) {
     rec.samples.push_back(s);
@@ -184,7 +200,8 @@ int run_wall(const options& o, const std::filesystem::path& out) {
     }
     curve_row(s);
     if (progress.due(s.step))
-      std::fprintf(stderr, "  %3.0f %%  t %7.2f s  A %8.2f mm  load %7.3f kN  failures %zu  (%.1f s)\n",
+      std::fprintf(stderr,
+                   "  %3.0f %%  t %7.2f s  A %8.2f mm  load %7.3f kN  failures %zu  (%.1f s)\n",
                    progress.percent(s.step), s.time, s.displacement * 1e3, s.load * 1e-3,
                    rec.failures.size(), progress.seconds());
   };
@@ -193,21 +210,22 @@ int run_wall(const options& o, const std::filesystem::path& out) {
   const std::uint64_t steps = ckpt.run(wall, on_sample, on_failure, curve, rec);
   curve.close();
   fail_csv.close();
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
 
   const auto& failures = rec.failures;
   const auto& dpow = rec.dpow;
   const edem_examples::sample_columns recorded(rec.samples);
-  const auto &t = recorded.time, &d = recorded.displacement, &ang = recorded.angle, &P = recorded.load,
-             &drag = recorded.drag;
+  const auto &t = recorded.time, &d = recorded.displacement, &ang = recorded.angle,
+             &P = recorded.load, &drag = recorded.drag;
 
   // ----- cycles and energies
   const auto W = edem::cumulative_work(d, P);
   const auto Wd = edem::cumulative_work(t, dpow);  // integral of power dt
   edem::io::csv_writer cyc(out / "cycles.csv",
                            {"cycle", "step", "repetition", "amplitude_mm", "angle_rad", "t_begin_s",
-                            "t_end_s", "energy_J", "energy_damping_J", "energy_hysteretic_J", "peak_load_pos_kN",
-                            "peak_load_neg_kN"});
+                            "t_end_s", "energy_J", "energy_damping_J", "energy_hysteretic_J",
+                            "peak_load_pos_kN", "peak_load_neg_kN"});
   std::vector<double> cyc_index, cyc_energy, cyc_hyst;
   double total_energy = 0, total_hyst = 0;
   for (std::size_t c = 0; c < history.cycles().size(); ++c) {
@@ -220,9 +238,9 @@ int run_wall(const options& o, const std::filesystem::path& out) {
         pmax = std::max(pmax, P[k]);
         pmin = std::min(pmin, P[k]);
       }
-    cyc.row(static_cast<double>(c + 1), static_cast<double>(ci.step), static_cast<double>(ci.repetition),
-            ci.amplitude * 1e3, ci.amplitude / p.height, ci.t_begin, ci.t_end, e, ed, e - ed, pmax * 1e-3,
-            pmin * 1e-3);
+    cyc.row(static_cast<double>(c + 1), static_cast<double>(ci.step),
+            static_cast<double>(ci.repetition), ci.amplitude * 1e3, ci.amplitude / p.height,
+            ci.t_begin, ci.t_end, e, ed, e - ed, pmax * 1e-3, pmin * 1e-3);
     if (!ci.push) {
       cyc_index.push_back(static_cast<double>(c + 1));
       cyc_energy.push_back(e);
@@ -240,7 +258,8 @@ int run_wall(const options& o, const std::filesystem::path& out) {
   // on the actual shear deformation angle (rocking removed, the paper's evaluation) and, for
   // comparison, on the apparent one; the displacement-type values are angle x height
   std::vector<double> d_actual(recorded.actual_angle.size());
-  for (std::size_t k = 0; k < d_actual.size(); ++k) d_actual[k] = recorded.actual_angle[k] * p.height;
+  for (std::size_t k = 0; k < d_actual.size(); ++k)
+    d_actual[k] = recorded.actual_angle[k] * p.height;
   const auto cv = edem::evaluate_cyclic_wall(d_actual, P, eo);
   const auto cv_apparent = edem::evaluate_cyclic_wall(d, P, eo);
   {
@@ -258,15 +277,21 @@ int run_wall(const options& o, const std::filesystem::path& out) {
   }
 
   edem_examples::json_object s;
-  s.set("test", "plywood-sheathed shear wall, reversed cyclic loading (Japanese protocol), "
-                "tie-rods on both columns");
+  s.set("test",
+        "plywood-sheathed shear wall, reversed cyclic loading (Japanese protocol), "
+        "tie-rods on both columns");
   s.set("nail_law", o.hysteresis ? "trilinear envelope + slip_pinching hysteresis (CN50)"
                                  : "trilinear (nonlinear elastic envelope, CN50)");
-  const auto sides = [&](edem_examples::json_object& o, const edem::cyclic_characteristic_values& c) {
-    if (c.positive) o.set("positive", cv_json(*c.positive));
-    else o.set("positive_error", c.positive_error);
-    if (c.negative) o.set("negative", cv_json(*c.negative));
-    else o.set("negative_error", c.negative_error);
+  const auto sides = [&](edem_examples::json_object& o,
+                         const edem::cyclic_characteristic_values& c) {
+    if (c.positive)
+      o.set("positive", cv_json(*c.positive));
+    else
+      o.set("positive_error", c.positive_error);
+    if (c.negative)
+      o.set("negative", cv_json(*c.negative));
+    else
+      o.set("negative_error", c.negative_error);
   };
   s.set("evaluated_on", edem::specimens::to_string(edem::specimens::shear_angle::actual));
   sides(s, cv);
@@ -279,13 +304,21 @@ int run_wall(const options& o, const std::filesystem::path& out) {
   s.set("negative_note", "negative side evaluated mirrored: values are magnitudes");
   s.set("first_cycles_positive", cv.envelope.first_cycles_positive)
       .set("first_cycles_negative", cv.envelope.first_cycles_negative);
-  s.set("energy_cycles_J", cyc_energy).set("energy_total_cycles_J", total_energy)
-      .set("energy_hysteretic_cycles_J", cyc_hyst).set("energy_hysteretic_total_J", total_hyst);
+  s.set("energy_cycles_J", cyc_energy)
+      .set("energy_total_cycles_J", total_energy)
+      .set("energy_hysteretic_cycles_J", cyc_hyst)
+      .set("energy_hysteretic_total_J", total_hyst);
   std::vector<edem_examples::json_object> fl;
   for (const auto& f : failures) {
     edem_examples::json_object j;
-    j.set("order", f.order).set("kind", f.kind()).set("id", f.id).set("x_m", f.x).set("y_m", f.y)
-        .set("time_s", f.time).set("displacement_mm", f.displacement * 1e3).set("load_kN", f.load * 1e-3);
+    j.set("order", f.order)
+        .set("kind", f.kind())
+        .set("id", f.id)
+        .set("x_m", f.x)
+        .set("y_m", f.y)
+        .set("time_s", f.time)
+        .set("displacement_mm", f.displacement * 1e3)
+        .set("load_kN", f.load * 1e-3);
     fl.push_back(j);
   }
   s.set("n_failures", failures.size()).set("failures", fl);
@@ -296,23 +329,38 @@ int run_wall(const options& o, const std::filesystem::path& out) {
     cycles.push_back(st.cycles);
   }
   edem_examples::json_object pr;
-  pr.set("name", o.protocol.name).set("amplitudes_m", amps).set("cycles", cycles)
-      .set("rate_m_per_s", o.protocol.rate).set("final_push_m", o.protocol.final_push)
+  pr.set("name", o.protocol.name)
+      .set("amplitudes_m", amps)
+      .set("cycles", cycles)
+      .set("rate_m_per_s", o.protocol.rate)
+      .set("final_push_m", o.protocol.final_push)
       .set("duration_s", history.duration())
-      .set("source", "three cycles at 1/450..1/50 rad, push to 1/15 rad (HOWTEC/JHPA reversed cyclic test)");
+      .set("source",
+           "three cycles at 1/450..1/50 rad, push to 1/15 rad (HOWTEC/JHPA reversed cyclic test)");
   s.set("protocol", pr);
   double max_drag = 0;
   for (const double v : drag) max_drag = std::max(max_drag, std::abs(v));
-  s.set("steps", wall.model().step_count()).set("steps_this_run", steps)
-      .set("resumed_from_step", start_step).set("elapsed_s", elapsed).set("dt_s", wall.dt())
-      .set("stable_dt_s", wall.stable_dt()).set("particles", wall.particle_count())
-      .set("nails", wall.nails().size()).set("max_damping_drag_kN", max_drag * 1e-3)
+  s.set("steps", wall.model().step_count())
+      .set("steps_this_run", steps)
+      .set("resumed_from_step", start_step)
+      .set("elapsed_s", elapsed)
+      .set("dt_s", wall.dt())
+      .set("stable_dt_s", wall.stable_dt())
+      .set("particles", wall.particle_count())
+      .set("nails", wall.nails().size())
+      .set("max_damping_drag_kN", max_drag * 1e-3)
       .set("samples", t.size());
   edem_examples::json_object par;
-  par.set("width_m", p.width).set("height_m", p.height).set("cell_m", p.cell)
-      .set("member_spacing_m", p.member_spacing).set("nail_spacing_m", p.nail_spacing)
-      .set("nail_d3_m", p.nail_d3).set("damping_h", p.damping_h).set("rate_m_per_s", p.rate)
-      .set("record_interval_m", p.record_interval).set("rod_stiffness_N_per_m", p.rod_stiffness);
+  par.set("width_m", p.width)
+      .set("height_m", p.height)
+      .set("cell_m", p.cell)
+      .set("member_spacing_m", p.member_spacing)
+      .set("nail_spacing_m", p.nail_spacing)
+      .set("nail_d3_m", p.nail_d3)
+      .set("damping_h", p.damping_h)
+      .set("rate_m_per_s", p.rate)
+      .set("record_interval_m", p.record_interval)
+      .set("rod_stiffness_N_per_m", p.rod_stiffness);
   s.set("parameters", par);
   s.save(out / "summary.json");
 
@@ -321,7 +369,7 @@ int run_wall(const options& o, const std::filesystem::path& out) {
     std::vector<double> P_kN;
     for (const double v : P) P_kN.push_back(v * 1e-3);
     edem_examples::svg_plot plot("Shear wall, reversed cyclic loading (Japanese protocol)",
-                            "shear deformation angle [rad]", "load [kN]");
+                                 "shear deformation angle [rad]", "load [kN]");
     plot.add_series("simulation", ang, P_kN, {.colour = "#0072b2", .line_width = 1.0});
     std::vector<double> ex, ey;
     for (std::size_t k = 0; k < cv.envelope.positive.displacement.size(); ++k) {
@@ -336,22 +384,29 @@ int run_wall(const options& o, const std::filesystem::path& out) {
       ey.push_back(-cv.envelope.negative.load[k] * 1e-3);
     }
     plot.add_series("first-cycle envelope (-)", ex, ey, {.colour = "#009e73", .line_width = 2.5});
-    if (cv.positive) plot.annotate(cv.positive->gamma_Pmax, cv.positive->Pmax * 1e-3, "Pmax+", "#d55e00");
-    if (cv.negative) plot.annotate(-cv.negative->gamma_Pmax, -cv.negative->Pmax * 1e-3, "Pmax-", "#009e73");
-    for (const auto& f : failures) plot.annotate(f.displacement / p.height, f.load * 1e-3, "", "#e69f00");
+    if (cv.positive)
+      plot.annotate(cv.positive->gamma_Pmax, cv.positive->Pmax * 1e-3, "Pmax+", "#d55e00");
+    if (cv.negative)
+      plot.annotate(-cv.negative->gamma_Pmax, -cv.negative->Pmax * 1e-3, "Pmax-", "#009e73");
+    for (const auto& f : failures)
+      plot.annotate(f.displacement / p.height, f.load * 1e-3, "", "#e69f00");
     plot.set_legend(edem_examples::legend_position::bottom_right);
     plot.save(out / "hysteresis.svg");
   }
 
-  std::printf("cyclic wall: %llu steps, %.1f s wall-clock; %zu failures; %zu cycles: input %.1f J, "
-              "of which hysteretic %.1f J (the rest particle damping)\n",
-              static_cast<unsigned long long>(steps), elapsed, failures.size(), cyc_energy.size(),
-              total_energy, total_hyst);
+  std::printf(
+      "cyclic wall: %llu steps, %.1f s wall-clock; %zu failures; %zu cycles: input %.1f J, "
+      "of which hysteretic %.1f J (the rest particle damping)\n",
+      static_cast<unsigned long long>(steps), elapsed, failures.size(), cyc_energy.size(),
+      total_energy, total_hyst);
   const auto show = [&](const char* side, const std::optional<edem::characteristic_values>& c,
                         const std::string& err) {
     if (c)
-      std::printf("  %s side: Pmax %.3f kN at %.1f mm, Py %.3f kN, Pu %.3f kN, mu %.2f, Ds %.3f, P0 %.3f kN\n",
-                  side, c->Pmax * 1e-3, c->d_Pmax * 1e3, c->Py * 1e-3, c->Pu * 1e-3, c->mu, c->Ds, c->P0 * 1e-3);
+      std::printf(
+          "  %s side: Pmax %.3f kN at %.1f mm, Py %.3f kN, Pu %.3f kN, mu %.2f, Ds %.3f, P0 %.3f "
+          "kN\n",
+          side, c->Pmax * 1e-3, c->d_Pmax * 1e3, c->Py * 1e-3, c->Pu * 1e-3, c->mu, c->Ds,
+          c->P0 * 1e-3);
     else
       std::printf("  %s side: not evaluated: %s\n", side, err.c_str());
   };
@@ -361,8 +416,10 @@ int run_wall(const options& o, const std::filesystem::path& out) {
   std::printf("  on the apparent angle:\n");
   show("positive", cv_apparent.positive, cv_apparent.positive_error);
   show("negative", cv_apparent.negative, cv_apparent.negative_error);
-  std::printf("  wrote %s/{curve.csv, cycles.csv, failures.csv, envelope.csv, summary.json, hysteresis.svg}\n",
-              out.string().c_str());
+  std::printf(
+      "  wrote %s/{curve.csv, cycles.csv, failures.csv, envelope.csv, summary.json, "
+      "hysteresis.svg}\n",
+      out.string().c_str());
   ckpt.mark_finished(wall.model());
   // exit code 3: neither side has characteristic values on the actual angle (too short a run)
   return cv.positive || cv.negative ? edem_examples::exit_ok : edem_examples::exit_undefined;
@@ -372,7 +429,8 @@ int run(int argc, char** argv) {
   bool resume = false;
   shear_wall_params p;
   double d3_mm = p.nail_d3 * 1e3, cell_mm = p.cell * 1e3, spacing_mm = p.member_spacing * 1e3;
-  double nail_mm = p.nail_spacing * 1e3, rate_mm = p.rate * 1e3, record_mm = p.record_interval * 1e3;
+  double nail_mm = p.nail_spacing * 1e3, rate_mm = p.rate * 1e3,
+         record_mm = p.record_interval * 1e3;
   double final_inv = 15;
   int amplitudes = 7, cycles = 3, hysteresis = 1, checkpoint_every = 0;
   using edem_examples::cli;
@@ -382,29 +440,38 @@ int run(int argc, char** argv) {
           "each side, energy per cycle, failure sequence.",
           "results/cyclic_wall");
   cli.option("rate-mm-per-s", rate_mm, "drive speed of the loading point [mm/s]", cli::greater(0))
-      .option("amplitudes", amplitudes, "number of amplitude steps kept, 1..7 (1/450 .. 1/50 rad)", cli::within(1, 7))
+      .option("amplitudes", amplitudes, "number of amplitude steps kept, 1..7 (1/450 .. 1/50 rad)",
+              cli::within(1, 7))
       .option("cycles", cycles, "cycles per amplitude (0: the push only)", cli::at_least(0))
       .option("final-angle-inv", final_inv, "final push to 1/N rad (0: no push)", cli::at_least(0))
-      .option("hysteresis", hysteresis, "1: slip_pinching nails, 0: trilinear (no hysteresis)", cli::within(0, 1))
-      .option("h", p.damping_h, "particle viscous damping factor h [-]",
-              cli::within(0, 1).because("h = 1 is critical damping of a particle on its own springs"))
+      .option("hysteresis", hysteresis, "1: slip_pinching nails, 0: trilinear (no hysteresis)",
+              cli::within(0, 1))
+      .option(
+          "h", p.damping_h, "particle viscous damping factor h [-]",
+          cli::within(0, 1).because("h = 1 is critical damping of a particle on its own springs"))
       .option("d3-mm", d3_mm, "CN50 nail fracture slip D3 [mm]", cli::greater(0))
       .option("cell-mm", cell_mm, "panel lattice cell size (largest side) [mm]", cli::greater(0))
       .option("spacing-mm", spacing_mm, "frame particle spacing (largest) [mm]", cli::greater(0))
-      .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]", cli::greater(0))
+      .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]",
+              cli::greater(0))
       .option("record-mm", record_mm, "drive between curve samples [mm]", cli::greater(0))
       .option("checkpoint-every", checkpoint_every,
-              "save the run's state to OUT/checkpoint.edem every N steps (0: never)", cli::at_least(0))
+              "save the run's state to OUT/checkpoint.edem every N steps (0: never)",
+              cli::at_least(0))
       .flag("resume", resume, "continue the run in OUT from OUT/checkpoint.edem (same options)")
-      .epilog("Refused before the run (exit code 2): --final-angle-inv between 0 and 1, a protocol whose\n"
-              "largest amplitude is reached in fewer than 1000 steps (--rate-mm-per-s too high), and an\n"
-              "--h whose particle-damping drag, estimated from h, the masses and stiffnesses and the\n"
-              "drive rate, exceeds 10 % of the default wall's Pmax (11.5 kN); at the defaults it is\n"
-              "about 1 % (examples/support/edem_examples/wall_run.hpp).\n");
+      .epilog(
+          "Refused before the run (exit code 2): --final-angle-inv between 0 and 1, a protocol "
+          "whose\n"
+          "largest amplitude is reached in fewer than 1000 steps (--rate-mm-per-s too high), and "
+          "an\n"
+          "--h whose particle-damping drag, estimated from h, the masses and stiffnesses and the\n"
+          "drive rate, exceeds 10 % of the default wall's Pmax (11.5 kN); at the defaults it is\n"
+          "about 1 % (examples/support/edem_examples/wall_run.hpp).\n");
   if (!cli.parse(argc, argv)) return 0;
   if (!(final_inv == 0 || final_inv >= 1))
-    throw std::invalid_argument("--final-angle-inv: " + cli::show(final_inv) +
-                                " is out of range: expected 0 (no push) or >= 1 (a push to at most 1 rad)");
+    throw std::invalid_argument(
+        "--final-angle-inv: " + cli::show(final_inv) +
+        " is out of range: expected 0 (no push) or >= 1 (a push to at most 1 rad)");
   p.nail_d3 = d3_mm * 1e-3;
   p.cell = cell_mm * 1e-3;
   p.member_spacing = spacing_mm * 1e-3;
@@ -424,19 +491,29 @@ int run(int argc, char** argv) {
   p.duration = history.duration();
   o.p = p;
   o.hysteresis = hysteresis == 1;
-  o.settings.add("--rate-mm-per-s", rate_mm).add("--amplitudes", amplitudes).add("--cycles", cycles)
-      .add("--final-angle-inv", final_inv).add("--hysteresis", hysteresis).add("--h", p.damping_h)
-      .add("--d3-mm", d3_mm).add("--cell-mm", cell_mm).add("--spacing-mm", spacing_mm)
-      .add("--nail-spacing-mm", nail_mm).add("--record-mm", record_mm);
+  o.settings.add("--rate-mm-per-s", rate_mm)
+      .add("--amplitudes", amplitudes)
+      .add("--cycles", cycles)
+      .add("--final-angle-inv", final_inv)
+      .add("--hysteresis", hysteresis)
+      .add("--h", p.damping_h)
+      .add("--d3-mm", d3_mm)
+      .add("--cell-mm", cell_mm)
+      .add("--spacing-mm", spacing_mm)
+      .add("--nail-spacing-mm", nail_mm)
+      .add("--record-mm", record_mm);
   o.checkpoint_every = checkpoint_every;
   o.resume = resume;
 
   const auto out = cli.out();
   if (o.hysteresis)
-    return run_wall<edem::specimens::basic_shear_wall<edem::trilinear_with<edem::slip_pinching>>>(o, out);
+    return run_wall<edem::specimens::basic_shear_wall<edem::trilinear_with<edem::slip_pinching>>>(
+        o, out);
   return run_wall<edem::specimens::shear_wall>(o, out);
 }
 
 }  // namespace
 
-int main(int argc, char** argv) { return edem_examples::guarded_main("cyclic_wall", argc, argv, run); }
+int main(int argc, char** argv) {
+  return edem_examples::guarded_main("cyclic_wall", argc, argv, run);
+}

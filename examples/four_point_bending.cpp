@@ -17,12 +17,12 @@
 // Output directory: --out DIR (default results/four_point_bending/).
 #include <edem_examples/example_main.hpp>
 
-#include <edem_examples/cli.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
+#include <edem/specimens/four_point_bending.hpp>
+#include <edem_examples/cli.hpp>
 #include <edem_examples/json.hpp>
 #include <edem_examples/svg.hpp>
-#include <edem/specimens/four_point_bending.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -53,11 +53,14 @@ int run(int argc, char** argv) {
       .option("zeta", p.zeta, "damping ratio of the first bending mode [-]",
               cli::below(0, 1).because("the run converges by under-damped decay"))
       .option("density", p.density, "density [kg/m^3]", cli::greater(0))
-      .epilog("Refused (exit code 2): a load point outside the span's first half (--a_mm >= --span_mm / 2).\n");
+      .epilog(
+          "Refused (exit code 2): a load point outside the span's first half (--a_mm >= --span_mm "
+          "/ 2).\n");
   if (!cli.parse(argc, argv)) return 0;
   if (!(a_mm < 0.5 * span_mm))
-    throw std::invalid_argument("--a_mm: " + cli::show(a_mm) + " is out of range: expected < span_mm / 2 = " +
-                                cli::show(0.5 * span_mm) + " [mm] (both load points between the supports)");
+    throw std::invalid_argument(
+        "--a_mm: " + cli::show(a_mm) + " is out of range: expected < span_mm / 2 = " +
+        cli::show(0.5 * span_mm) + " [mm] (both load points between the supports)");
   p.moe = E_GPa * 1e9;
   p.load = load_kN * 1e3;
   p.spacing = spacing_mm * 1e-3;
@@ -80,7 +83,7 @@ int run(int argc, char** argv) {
     }
     edem::io::write_csv_atomic(out / "history.csv", {"t_ms", "deflection_mm"}, {t_ms, d_mm});
     edem_examples::svg_plot plot("Four-point bending: mid-span deflection history", "time t [ms]",
-                            "mid-span deflection [mm]");
+                                 "mid-span deflection [mm]");
     plot.add_series("simulation (damped dynamics)", t_ms, d_mm);
     plot.add_hline(main.deflection_theory * 1e3, "Euler-Bernoulli", "#d55e00");
     plot.save(out / "deflection_history.svg");
@@ -100,15 +103,17 @@ int run(int argc, char** argv) {
     lv_chain.push_back(r.deflection_chain * 1e3);
     lv_err.push_back(r.rel_error);
     edem_examples::json_object o;
-    o.set("load_N", q.load).set("deflection_sim_mm", r.deflection * 1e3)
-        .set("deflection_theory_mm", r.deflection_theory * 1e3).set("rel_error", r.rel_error)
+    o.set("load_N", q.load)
+        .set("deflection_sim_mm", r.deflection * 1e3)
+        .set("deflection_theory_mm", r.deflection_theory * 1e3)
+        .set("rel_error", r.rel_error)
         .set("converged", r.converged);
     levels.push_back(o);
   }
-  edem::io::write_csv_atomic(out / "load_deflection.csv",
-                             {"load_kN", "deflection_sim_mm", "deflection_theory_mm",
-                              "deflection_chain_mm", "rel_error"},
-                             {lv_kN, lv_sim, lv_eb, lv_chain, lv_err});
+  edem::io::write_csv_atomic(
+      out / "load_deflection.csv",
+      {"load_kN", "deflection_sim_mm", "deflection_theory_mm", "deflection_chain_mm", "rel_error"},
+      {lv_kN, lv_sim, lv_eb, lv_chain, lv_err});
   {
     std::vector<double> eb_x{0.0}, eb_y{0.0};
     eb_x.push_back(lv_eb.back());
@@ -117,7 +122,7 @@ int run(int argc, char** argv) {
     sim_x.insert(sim_x.end(), lv_sim.begin(), lv_sim.end());
     sim_y.insert(sim_y.end(), lv_kN.begin(), lv_kN.end());
     edem_examples::svg_plot plot("Four-point bending: load vs mid-span deflection",
-                            "mid-span deflection [mm]", "total load P [kN]");
+                                 "mid-span deflection [mm]", "total load P [kN]");
     plot.add_series("Euler-Bernoulli", eb_x, eb_y, {.colour = "#d55e00", .dashed = true});
     plot.add_series("simulation (converged)", sim_x, sim_y,
                     {.colour = "#0072b2", .line = false, .markers = true, .marker_radius = 4.0});
@@ -139,10 +144,10 @@ int run(int argc, char** argv) {
       c_k.push_back(p.load / t.deflection);
       c_conv.push_back(t.converged ? 1.0 : 0.0);
     }
-    edem::io::write_csv_atomic(out / "kb_fit.csv",
-                               {"E_GPa", "kb_m3", "Ks_Nm_per_rad", "deflection_mm",
-                                "stiffness_N_per_m", "converged"},
-                               {c_E, c_kb, c_ks, c_d, c_k, c_conv});
+    edem::io::write_csv_atomic(
+        out / "kb_fit.csv",
+        {"E_GPa", "kb_m3", "Ks_Nm_per_rad", "deflection_mm", "stiffness_N_per_m", "converged"},
+        {c_E, c_kb, c_ks, c_d, c_k, c_conv});
     // stiffness per unit MOE against kb: one line through the origin for every MOE
     std::vector<double> x, y;
     for (const auto& t : cal.trials) {
@@ -152,10 +157,11 @@ int run(int argc, char** argv) {
     const double kb_lo = 0.85 * cal.kb_analytic, kb_hi = 1.15 * cal.kb_analytic;
     const std::vector<double> fx{kb_lo * 1e6, kb_hi * 1e6};
     const std::vector<double> fy{cal.slope * kb_lo * 1e6, cal.slope * kb_hi * 1e6};
-    const double target = 48.0 * main.inertia /
-                          (p.shear_span * (3.0 * p.span * p.span - 4.0 * p.shear_span * p.shear_span));
+    const double target =
+        48.0 * main.inertia /
+        (p.shear_span * (3.0 * p.span * p.span - 4.0 * p.shear_span * p.shear_span));
     edem_examples::svg_plot plot("kb calibration: chain stiffness per unit MOE",
-                            "kb = Ks / MOE [cm^3]", "(P / d) / MOE [1e-6 m]");
+                                 "kb = Ks / MOE [cm^3]", "(P / d) / MOE [1e-6 m]");
     plot.add_series("least squares P/d = slope kb MOE", fx, fy, {.colour = "#0072b2"});
     plot.add_series("simulations (3 MOE x 3 kb, all on one line)", x, y,
                     {.colour = "#000000", .line = false, .markers = true, .marker_radius = 4.0});
@@ -189,7 +195,8 @@ int run(int argc, char** argv) {
     s.set("deflection_chain_mm", main.deflection_chain * 1e3)
         .set("rel_error_chain_closed_form",
              (main.deflection_chain - main.deflection_theory) / main.deflection_theory)
-        .set("rel_error_vs_chain", (main.deflection - main.deflection_chain) / main.deflection_chain);
+        .set("rel_error_vs_chain",
+             (main.deflection - main.deflection_chain) / main.deflection_chain);
   } else {
     s.set_null("deflection_chain_mm");
   }
@@ -210,11 +217,14 @@ int run(int argc, char** argv) {
   s.save(out / "summary.json");
 
   // ----- table
-  std::printf("four-point bending: b x h = %.0f x %.0f mm, span %.0f mm, a = %.0f mm, MOE %.2f GPa\n",
-              p.width * 1e3, p.depth * 1e3, p.span * 1e3, p.shear_span * 1e3, p.moe * 1e-9);
-  std::printf("chain: %zu segments, spacing %.1f mm, Kn %.4g N/m, Ks %.4g N m/rad, dt %.3g s, h %.4g\n",
-              main.segments, main.spacing * 1e3, main.kn, main.ks, main.dt, main.damping_h);
-  std::printf("\n  load [kN]   sim [mm]   Euler-Bernoulli [mm]   chain closed form [mm]   rel. error\n");
+  std::printf(
+      "four-point bending: b x h = %.0f x %.0f mm, span %.0f mm, a = %.0f mm, MOE %.2f GPa\n",
+      p.width * 1e3, p.depth * 1e3, p.span * 1e3, p.shear_span * 1e3, p.moe * 1e-9);
+  std::printf(
+      "chain: %zu segments, spacing %.1f mm, Kn %.4g N/m, Ks %.4g N m/rad, dt %.3g s, h %.4g\n",
+      main.segments, main.spacing * 1e3, main.kn, main.ks, main.dt, main.damping_h);
+  std::printf(
+      "\n  load [kN]   sim [mm]   Euler-Bernoulli [mm]   chain closed form [mm]   rel. error\n");
   for (std::size_t k = 0; k < lv_kN.size(); ++k)
     std::printf("  %9.2f  %9.4f  %21.4f  %23.4f  %+10.3f %%\n", lv_kN[k], lv_sim[k], lv_eb[k],
                 lv_chain[k], 100 * lv_err[k]);
@@ -224,11 +234,15 @@ int run(int argc, char** argv) {
   std::printf("  kb fitted  %.5e m^3 (%.4f x I/L)\n", cal.kb, cal.kb / cal.kb_analytic);
   std::printf("  kb = I/L   %.5e m^3;  chain closed form %.5e m^3 (%.4f x I/L)\n", cal.kb_analytic,
               cal.kb_exact, cal.kb_exact / cal.kb_analytic);
-  std::printf("\n  wrote %s/{summary.json, history.csv, load_deflection.csv, kb_fit.csv, *.svg} "
-              "in %.2f s\n", out.string().c_str(), wall_s);
+  std::printf(
+      "\n  wrote %s/{summary.json, history.csv, load_deflection.csv, kb_fit.csv, *.svg} "
+      "in %.2f s\n",
+      out.string().c_str(), wall_s);
   return main.converged ? 0 : 1;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) { return edem_examples::guarded_main("four_point_bending", argc, argv, run); }
+int main(int argc, char** argv) {
+  return edem_examples::guarded_main("four_point_bending", argc, argv, run);
+}

@@ -69,9 +69,9 @@ int run(int argc, char** argv) {
   double max_mm = 20.0, step_mm = 0.05;
   int cycles = 1;
   edem_examples::cli cli("law_explorer",
-                        "Drives one of edem's spring laws through a deformation history and\n"
-                        "writes the force-deformation curve (CSV and SVG).",
-                        "results/law_explorer");
+                         "Drives one of edem's spring laws through a deformation history and\n"
+                         "writes the force-deformation curve (CSV and SVG).",
+                         "results/law_explorer");
   cli.option("law", law, "the law and its parameters",
              {"cn50", "cn50-elastic", "cn50-pinching", "c120", "c120-elastic", "c120-pinching",
               "bearing"})
@@ -90,8 +90,9 @@ int run(int argc, char** argv) {
     throw std::invalid_argument("option '--cycles': " + std::to_string(cycles) +
                                 ": expected 1 to 100");
   if (std::abs(max_mm) / step_mm * 2.0 * 5.0 * cycles > 5e7)
-    throw std::invalid_argument("options '--max-mm' / '--step-mm': more than 5e7 samples; "
-                                "take a larger step");
+    throw std::invalid_argument(
+        "options '--max-mm' / '--step-mm': more than 5e7 samples; "
+        "take a larger step");
 
   const auto d = make_path(kind, max_mm * 1e-3, step_mm * 1e-3, cycles);
   const auto r = drive(law, d);
@@ -113,17 +114,22 @@ int run(int argc, char** argv) {
   plot.add_series(law, d_mm, P_kN);
   plot.set_legend(edem_examples::legend_position::none);
   if (r.broken_at != edem::law_curve<double>::npos)
-    plot.annotate(d_mm[r.broken_at], 0.0, "fracture at " + std::to_string(d_mm[r.broken_at]).substr(0, 5) + " mm");
+    plot.annotate(d_mm[r.broken_at], 0.0,
+                  "fracture at " + std::to_string(d_mm[r.broken_at]).substr(0, 5) + " mm");
   edem::io::write_file_atomic(out / "law.svg", plot.render());
 
   double peak = 0;
   for (const double p : P_kN) peak = std::max(peak, std::abs(p));
-  std::printf("law_explorer: %s on a %s path, %zu samples, peak |P| %.3f kN%s\n  wrote %s/{law.csv, law.svg}\n",
-              law.c_str(), kind.c_str(), d.size(), peak,
-              r.broken_at != edem::law_curve<double>::npos ? ", broken" : "", out.string().c_str());
+  std::printf(
+      "law_explorer: %s on a %s path, %zu samples, peak |P| %.3f kN%s\n  wrote %s/{law.csv, "
+      "law.svg}\n",
+      law.c_str(), kind.c_str(), d.size(), peak,
+      r.broken_at != edem::law_curve<double>::npos ? ", broken" : "", out.string().c_str());
   return 0;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) { return edem_examples::guarded_main("law_explorer", argc, argv, run); }
+int main(int argc, char** argv) {
+  return edem_examples::guarded_main("law_explorer", argc, argv, run);
+}

@@ -24,8 +24,8 @@ int main() {
     m.add_particle({i * L, 0.0}, rho * A * L * (i == 0 || i == n ? 0.5 : 1.0));
   for (int i = 0; i < n; ++i) m.add<normal>({i, i + 1}, {E * A / L});
   for (int i = 1; i < n; ++i) m.add<rotational>({i - 1, i, i + 1}, {E * I / L});
-  m.fix(0);        // pin
-  m.fix(n, 1);     // roller: vertical support only
+  m.fix(0);     // pin
+  m.fix(n, 1);  // roller: vertical support only
   m.add_load(n / 2, {0.0, -P});
 
   std::printf("stable dt %.3g s, using %.3g s\n", m.stable_dt(), m.dt());

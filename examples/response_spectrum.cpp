@@ -19,14 +19,14 @@
 #include <edem_examples/example_main.hpp>
 
 #include <edem/analysis/response_spectrum.hpp>
-#include <edem_examples/cli.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
 #include <edem/io/ground_motion.hpp>
-#include <edem_examples/json.hpp>
-#include <edem_examples/svg.hpp>
 #include <edem/loading/ground_motion.hpp>
 #include <edem/loading/synthetic.hpp>
+#include <edem_examples/cli.hpp>
+#include <edem_examples/json.hpp>
+#include <edem_examples/svg.hpp>
 
 #include <algorithm>
 #include <cerrno>
@@ -56,8 +56,10 @@ std::vector<double> parse_list(const std::string& s) {
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(part.c_str(), &end);
-    if (part.empty() || end != part.c_str() + part.size() || errno == ERANGE || !std::isfinite(v) || v < 0)
-      throw std::invalid_argument("--periods: '" + part + "' (in '" + s + "') is not a period >= 0 [s]");
+    if (part.empty() || end != part.c_str() + part.size() || errno == ERANGE || !std::isfinite(v) ||
+        v < 0)
+      throw std::invalid_argument("--periods: '" + part + "' (in '" + s +
+                                  "') is not a period >= 0 [s]");
     out.push_back(v);
     if (j == std::string::npos) break;
     i = j + 1;
@@ -75,34 +77,48 @@ int run(int argc, char** argv) {
   std::vector<double> periods;
   std::string record_text, format_text, unit_text, component_text = "ns", periods_text;
   using edem_examples::cli;
-  cli cli("response_spectrum",
-          "Elastic response spectrum (peak relative displacement D, pseudo-velocity PSV = w D,\n"
-          "pseudo-acceleration PSA = w^2 D) of a ground-motion record, by the Nigam-Jennings\n"
-          "recurrence. Without RECORD: a synthetic filtered-noise record (seed 1, PGA 0.3 g, 20 s).",
-          "results/response_spectrum");
+  cli cli(
+      "response_spectrum",
+      "Elastic response spectrum (peak relative displacement D, pseudo-velocity PSV = w D,\n"
+      "pseudo-acceleration PSA = w^2 D) of a ground-motion record, by the Nigam-Jennings\n"
+      "recurrence. Without RECORD: a synthetic filtered-noise record (seed 1, PGA 0.3 g, 20 s).",
+      "results/response_spectrum");
   cli.positional("RECORD", record_text, "ground-motion record file (default: the synthetic record)")
-      .text("format", format_text,
-            "at2 (PEER NGA), knet (K-NET/KiK-net ASCII), jma (JMA CSV), plain (time, accel columns; "
-            "optional header line); required with RECORD", "FORMAT")
-      .text("units", unit_text, "g, gal or m/s^2 (default: at2 g, jma its header, knet gal; plain: required)", "UNIT")
+      .text(
+          "format", format_text,
+          "at2 (PEER NGA), knet (K-NET/KiK-net ASCII), jma (JMA CSV), plain (time, accel columns; "
+          "optional header line); required with RECORD",
+          "FORMAT")
+      .text("units", unit_text,
+            "g, gal or m/s^2 (default: at2 g, jma its header, knet gal; plain: required)", "UNIT")
       .text("component", component_text, "JMA component ns, ew or ud", "ns|ew|ud")
       .option("damping", zeta, "damping ratio [-]",
               cli::below(0, 1).because("the recurrence is for under-damped oscillators"))
-      .text("periods", periods_text, "comma-separated periods [s] >= 0 (default 0 and 100 log-spaced 0.02..5 s)",
+      .text("periods", periods_text,
+            "comma-separated periods [s] >= 0 (default 0 and 100 log-spaced 0.02..5 s)",
             "T1,T2,...")
-      .option("pga-g", pga_value, "scale the record to this PGA [g] first (not given: as read)", cli::greater(0))
-      .epilog("A RECORD that is not a readable file of its --format is refused naming it (exit code 2).\n");
+      .option("pga-g", pga_value, "scale the record to this PGA [g] first (not given: as read)",
+              cli::greater(0))
+      .epilog(
+          "A RECORD that is not a readable file of its --format is refused naming it (exit code "
+          "2).\n");
   if (!cli.parse(argc, argv)) return 0;
   const auto out = cli.out();
   if (!record_text.empty()) record = record_text;
-  if (cli.given("format")) format = edem_examples::parse_word("--format", format_text, eio::parse_record_format);
-  if (cli.given("units")) unit = edem_examples::parse_word("--units", unit_text, ld::parse_accel_unit);
+  if (cli.given("format"))
+    format = edem_examples::parse_word("--format", format_text, eio::parse_record_format);
+  if (cli.given("units"))
+    unit = edem_examples::parse_word("--units", unit_text, ld::parse_accel_unit);
   if (cli.given("component")) {
     const std::string& value = component_text;
-    if (value == "ns" || value == "NS") component = eio::jma_component::ns;
-    else if (value == "ew" || value == "EW") component = eio::jma_component::ew;
-    else if (value == "ud" || value == "UD") component = eio::jma_component::ud;
-    else throw std::invalid_argument("--component: '" + value + "' is not one of ns|ew|ud");
+    if (value == "ns" || value == "NS")
+      component = eio::jma_component::ns;
+    else if (value == "ew" || value == "EW")
+      component = eio::jma_component::ew;
+    else if (value == "ud" || value == "UD")
+      component = eio::jma_component::ud;
+    else
+      throw std::invalid_argument("--component: '" + value + "' is not one of ns|ew|ud");
   }
   if (cli.given("periods")) periods = parse_list(periods_text);
   if (cli.given("pga-g")) pga_g = pga_value;
@@ -113,15 +129,17 @@ int run(int argc, char** argv) {
   ld::ground_motion g;
   if (record) {
     if (!format) throw std::invalid_argument("a RECORD needs --format (at2, knet, jma or plain)");
-    g = edem_examples::read_input("RECORD", *record,
-                                  [&] { return eio::read_ground_motion(*record, *format, unit, component); });
+    g = edem_examples::read_input("RECORD", *record, [&] {
+      return eio::read_ground_motion(*record, *format, unit, component);
+    });
   } else {
     g = ld::filtered_noise(0.3 * ld::standard_gravity, 20.0, 0.01, 1);
   }
   if (pga_g) g = ld::scaled_to_pga(std::move(g), *pga_g * ld::standard_gravity);
   const auto clock0 = std::chrono::steady_clock::now();
   const auto sp = edem::response_spectrum(g, periods, zeta);
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
 
   eio::ensure_directory(out);
   std::vector<std::vector<double>> cols(4);
@@ -137,28 +155,39 @@ int run(int argc, char** argv) {
   const auto peak = std::max_element(sp.begin(), sp.end(),
                                      [](const auto& a, const auto& b) { return a.PSA < b.PSA; });
   edem_examples::json_object s;
-  s.set("record", g.name).set("samples", g.time.size()).set("duration_s", ld::duration(g))
-      .set("pga_m_per_s2", ld::pga(g)).set("pga_g", ld::pga(g) / ld::standard_gravity)
-      .set("damping_ratio", zeta).set("periods", periods.size())
-      .set("peak_PSA_g", peak->PSA / ld::standard_gravity).set("period_of_peak_PSA_s", peak->period)
+  s.set("record", g.name)
+      .set("samples", g.time.size())
+      .set("duration_s", ld::duration(g))
+      .set("pga_m_per_s2", ld::pga(g))
+      .set("pga_g", ld::pga(g) / ld::standard_gravity)
+      .set("damping_ratio", zeta)
+      .set("periods", periods.size())
+      .set("peak_PSA_g", peak->PSA / ld::standard_gravity)
+      .set("period_of_peak_PSA_s", peak->period)
       .set("method", "Nigam-Jennings piecewise-exact recurrence, >= 100 substeps per period")
       .set("elapsed_s", elapsed);
   s.save(out / "summary.json");
 
-  edem_examples::svg_plot plot("Response spectrum of " + g.name + " (damping " + std::to_string(zeta) + ")",
-                     "period [s]", "pseudo-acceleration PSA [g]");
+  edem_examples::svg_plot plot(
+      "Response spectrum of " + g.name + " (damping " + std::to_string(zeta) + ")", "period [s]",
+      "pseudo-acceleration PSA [g]");
   plot.add_series("PSA", cols[0], cols[3], {.colour = "#0072b2"});
   plot.annotate(peak->period, peak->PSA / ld::standard_gravity, "peak", "#d55e00");
   plot.set_legend(edem_examples::legend_position::top_right);
   plot.save(out / "spectrum.svg");
 
-  std::printf("response spectrum of %s: %zu samples, PGA %.3f g, damping %.3g, %zu periods in %.3f s\n",
-              g.name.c_str(), g.time.size(), ld::pga(g) / ld::standard_gravity, zeta, sp.size(), elapsed);
-  std::printf("  peak PSA %.3f g at T = %.3f s\n  wrote %s/{spectrum.csv, spectrum.svg, record.csv, summary.json}\n",
-              peak->PSA / ld::standard_gravity, peak->period, out.string().c_str());
+  std::printf(
+      "response spectrum of %s: %zu samples, PGA %.3f g, damping %.3g, %zu periods in %.3f s\n",
+      g.name.c_str(), g.time.size(), ld::pga(g) / ld::standard_gravity, zeta, sp.size(), elapsed);
+  std::printf(
+      "  peak PSA %.3f g at T = %.3f s\n  wrote %s/{spectrum.csv, spectrum.svg, record.csv, "
+      "summary.json}\n",
+      peak->PSA / ld::standard_gravity, peak->period, out.string().c_str());
   return 0;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) { return edem_examples::guarded_main("response_spectrum", argc, argv, run); }
+int main(int argc, char** argv) {
+  return edem_examples::guarded_main("response_spectrum", argc, argv, run);
+}

@@ -45,12 +45,12 @@
 #include <edem_examples/example_main.hpp>
 #include <edem_examples/wall_run.hpp>
 
-#include <edem_examples/cli.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
+#include <edem/specimens/shear_wall.hpp>
+#include <edem_examples/cli.hpp>
 #include <edem_examples/json.hpp>
 #include <edem_examples/svg.hpp>
-#include <edem/specimens/shear_wall.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -105,13 +105,15 @@ void write_failures_svg(const shear_wall& w, const std::vector<shear_wall_failur
       const double dx = side ? (q[0] < W / 2 ? -0.04 : 0.04) : 0.0;
       const double dy = side ? -0.012 : (q[1] < H / 2 ? -0.06 : 0.04);
       c.text(q[0] + dx, q[1] + dy, std::to_string(order[k]),
-             {.size = 11.0, .anchor = side ? (q[0] < W / 2 ? "end" : "start") : "middle",
+             {.size = 11.0,
+              .anchor = side ? (q[0] < W / 2 ? "end" : "start") : "middle",
               .bold = true});
     }
   }
   for (const auto& f : failures)
     if (!f.is_nail)
-      c.text(f.x, f.y + 0.05, "J" + std::to_string(f.order), {.size = 12.0, .colour = "#d55e00", .anchor = "middle", .bold = true});
+      c.text(f.x, f.y + 0.05, "J" + std::to_string(f.order),
+             {.size = 12.0, .colour = "#d55e00", .anchor = "middle", .bold = true});
   c.text(W / 2, -0.12, "white: intact nail; colour and number: failure order",
          {.size = 10.0, .anchor = "middle"});
   c.text(W / 2, -0.2, "(J: frame joint); dashed: final frame shape (true scale)",
@@ -147,12 +149,16 @@ int run(int argc, char** argv) {
           "Plywood-sheathed shear wall (tie-rod set-up), monotonic loading:\n"
           "load vs displacement, failure sequence, characteristic values.",
           "results/shear_wall");
-  cli.option("d3-mm", d3_mm, "CN50 nail fracture slip D3 [mm] (assumption, see params/paper.hpp)", cli::greater(0))
-      .option("h", p.damping_h, "particle viscous damping factor h [-]",
-              cli::within(0, 1).because("h = 1 is critical damping of a particle on its own springs"))
-      .option("bearing", bearing, "column-end bearing: from the timber, or Table 2's compression side",
+  cli.option("d3-mm", d3_mm, "CN50 nail fracture slip D3 [mm] (assumption, see params/paper.hpp)",
+             cli::greater(0))
+      .option(
+          "h", p.damping_h, "particle viscous damping factor h [-]",
+          cli::within(0, 1).because("h = 1 is critical damping of a particle on its own springs"))
+      .option("bearing", bearing,
+              "column-end bearing: from the timber, or Table 2's compression side",
               {"embedment", "table2"})
-      .option("bearing-e90-mpa", e90_mpa, "E90 of sill and beam for the embedment bearing [MPa]", cli::greater(0))
+      .option("bearing-e90-mpa", e90_mpa, "E90 of sill and beam for the embedment bearing [MPa]",
+              cli::greater(0))
       .option("tie-rod", tie_rod, "uplift restraint of A: pinned rod, or roller at fixed height",
               {"rod", "roller"})
       .option("tie-rod-diameter-mm", rod_d_mm, "steel tie-rod diameter [mm]", cli::greater(0))
@@ -160,17 +166,22 @@ int run(int argc, char** argv) {
               {"beam", "column-top"})
       .option("cell-mm", cell_mm, "panel lattice cell size (largest side) [mm]", cli::greater(0))
       .option("spacing-mm", spacing_mm, "frame particle spacing (largest) [mm]", cli::greater(0))
-      .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]", cli::greater(0))
+      .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]",
+              cli::greater(0))
       .option("max-disp-mm", max_disp_mm, "drive of the loading point [mm]", cli::greater(0))
       .option("rate-mm-per-s", rate_mm, "drive speed [mm/s]", cli::greater(0))
       .option("vtk-every", vtk_every, "VTK snapshot every N steps (0: none)", cli::at_least(0))
       .option("checkpoint-every", checkpoint_every,
-              "save the run's state to OUT/checkpoint.edem every N steps (0: never)", cli::at_least(0))
+              "save the run's state to OUT/checkpoint.edem every N steps (0: never)",
+              cli::at_least(0))
       .flag("resume", resume, "continue the run in OUT from OUT/checkpoint.edem (same options)")
-      .epilog("Refused before the run (exit code 2): a drive reaching --max-disp-mm in fewer than 1000\n"
-              "steps (--rate-mm-per-s too high), and an --h whose particle-damping drag, estimated\n"
-              "from h, the masses and stiffnesses and the drive rate, exceeds 10 % of the default\n"
-              "wall's Pmax (11.5 kN); at the defaults it is 0.15 kN (examples/support/edem_examples/wall_run.hpp).\n");
+      .epilog(
+          "Refused before the run (exit code 2): a drive reaching --max-disp-mm in fewer than "
+          "1000\n"
+          "steps (--rate-mm-per-s too high), and an --h whose particle-damping drag, estimated\n"
+          "from h, the masses and stiffnesses and the drive rate, exceeds 10 % of the default\n"
+          "wall's Pmax (11.5 kN); at the defaults it is 0.15 kN "
+          "(examples/support/edem_examples/wall_run.hpp).\n");
   if (!cli.parse(argc, argv)) return 0;
   p.nail_d3 = d3_mm * 1e-3;
   p.cell = cell_mm * 1e-3;
@@ -188,11 +199,19 @@ int run(int argc, char** argv) {
 
   const auto out = cli.out();
   edem_examples::run_settings settings;  // every option but --checkpoint-every
-  settings.add("--d3-mm", d3_mm).add("--h", p.damping_h).add("--cell-mm", cell_mm)
-      .add("--spacing-mm", spacing_mm).add("--nail-spacing-mm", nail_mm)
-      .add("--max-disp-mm", max_disp_mm).add("--rate-mm-per-s", rate_mm).add("--vtk-every", vtk_every)
-      .add("--bearing", bearing).add("--bearing-e90-mpa", e90_mpa).add("--tie-rod", tie_rod)
-      .add("--tie-rod-diameter-mm", rod_d_mm).add("--load-at", load_at);
+  settings.add("--d3-mm", d3_mm)
+      .add("--h", p.damping_h)
+      .add("--cell-mm", cell_mm)
+      .add("--spacing-mm", spacing_mm)
+      .add("--nail-spacing-mm", nail_mm)
+      .add("--max-disp-mm", max_disp_mm)
+      .add("--rate-mm-per-s", rate_mm)
+      .add("--vtk-every", vtk_every)
+      .add("--bearing", bearing)
+      .add("--bearing-e90-mpa", e90_mpa)
+      .add("--tie-rod", tie_rod)
+      .add("--tie-rod-diameter-mm", rod_d_mm)
+      .add("--load-at", load_at);
   const edem_examples::checkpointing ckpt(out, checkpoint_every, resume,
                                           "edem examples/shear_wall run record v3", settings);
   const auto clock0 = std::chrono::steady_clock::now();
@@ -223,10 +242,10 @@ int run(int argc, char** argv) {
               p.damping_h);
 
   // the files; a resumed run first writes them again up to the checkpoint
-  edem::io::csv_writer curve_csv(out / "curve.csv",
-                                 {"time_s", "displacement_mm", "angle_rad", "load_kN", "drag_kN",
-                                  "left_foot_v_mm", "right_foot_v_mm", "rocking_rad",
-                                  "actual_angle_rad", "tie_rod_kN"});
+  edem::io::csv_writer curve_csv(
+      out / "curve.csv",
+      {"time_s", "displacement_mm", "angle_rad", "load_kN", "drag_kN", "left_foot_v_mm",
+       "right_foot_v_mm", "rocking_rad", "actual_angle_rad", "tie_rod_kN"});
   const auto curve_row = [&](const shear_wall_sample& s) {
     curve_csv.row(s.time, s.displacement * 1e3, s.angle, s.load * 1e-3, s.drag * 1e-3,
                   s.left_foot_v * 1e3, s.right_foot_v * 1e3, s.rocking, s.actual_angle,
@@ -234,8 +253,9 @@ int run(int argc, char** argv) {
   };
   for (const auto& s : rec.samples) curve_row(s);
   curve_csv.flush();
-  edem_examples::failure_log fail_csv(out / "failures.csv", "order,time_s,displacement_mm,kind,id,member,x_m,y_m",
-                                      false, rec.failures);
+  edem_examples::failure_log fail_csv(out / "failures.csv",
+                                      "order,time_s,displacement_mm,kind,id,member,x_m,y_m", false,
+                                      rec.failures);
   edem_examples::vtk_series<shear_wall> vtk(out, vtk_every, rec.snapshots);
 
   edem_examples::progress progress(total, 10, wall.model().step_count(), clock0);
@@ -244,9 +264,11 @@ int run(int argc, char** argv) {
     curve_row(s);
     vtk.on_sample(w, s.step);
     if (progress.due(s.step)) {
-      std::printf("  %3.0f %%  t %6.2f s  A %7.2f mm  load %6.3f kN  drag %5.3f kN  failures %zu  (%.1f s)\n",
-                  progress.percent(s.step), s.time, s.displacement * 1e3, s.load * 1e-3, s.drag * 1e-3,
-                  rec.failures.size(), progress.seconds());
+      std::printf(
+          "  %3.0f %%  t %6.2f s  A %7.2f mm  load %6.3f kN  drag %5.3f kN  failures %zu  (%.1f "
+          "s)\n",
+          progress.percent(s.step), s.time, s.displacement * 1e3, s.load * 1e-3, s.drag * 1e-3,
+          rec.failures.size(), progress.seconds());
       std::fflush(stdout);
     }
   };
@@ -261,14 +283,16 @@ int run(int argc, char** argv) {
   const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   const auto& failures = rec.failures;
   const edem_examples::sample_columns recorded(rec.samples);
-  const auto &d = recorded.displacement, &ang = recorded.angle, &P = recorded.load, &drag = recorded.drag;
+  const auto &d = recorded.displacement, &ang = recorded.angle, &P = recorded.load,
+             &drag = recorded.drag;
   double max_drag = 0;
   for (const double v : drag) max_drag = std::max(max_drag, std::abs(v));
 
   // ----- summary: the characteristic values on the actual shear deformation angle (the
   // paper's evaluation) at the top level, the same set on the apparent angle beside them
   edem_examples::json_object s;
-  s.set("test", "plywood-sheathed shear wall, tie-rod set-up, monotonic loading (docs/method.md 6.3)");
+  s.set("test",
+        "plywood-sheathed shear wall, tie-rod set-up, monotonic loading (docs/method.md 6.3)");
   const auto values = [&](edem_examples::json_object& o, const edem::characteristic_values& c) {
     o.set("Pmax_kN", c.Pmax * 1e-3)
         .set("d_Pmax_mm", c.d_Pmax * 1e3)
@@ -284,24 +308,36 @@ int run(int argc, char** argv) {
         .set("dv_mm", c.dv * 1e3)
         .set("mu", c.mu)
         .set("Ds", c.Ds);
-    if (c.P_1_150) o.set("P1_150_kN", *c.P_1_150 * 1e-3); else o.set_null("P1_150_kN");
-    if (c.P_1_120) o.set("P1_120_kN", *c.P_1_120 * 1e-3); else o.set_null("P1_120_kN");
+    if (c.P_1_150)
+      o.set("P1_150_kN", *c.P_1_150 * 1e-3);
+    else
+      o.set_null("P1_150_kN");
+    if (c.P_1_120)
+      o.set("P1_120_kN", *c.P_1_120 * 1e-3);
+    else
+      o.set_null("P1_120_kN");
     o.set("P0_kN", c.P0 * 1e-3)
         .set("P0_from", std::string(edem::to_string(c.P0_from)))
         .set("wall_ratio", c.wall_ratio)
         .set("cut_at_ultimate_angle", c.cut_at_ultimate_angle);
     // the construction of docs/method.md section 7.2, for plots (tools/plot_results.py)
     edem_examples::json_object k;
-    k.set("d_01_mm", c.d_01 * 1e3).set("P_01_kN", 0.1 * c.Pmax * 1e-3)
-        .set("d_04_mm", c.d_04 * 1e3).set("P_04_kN", 0.4 * c.Pmax * 1e-3)
-        .set("d_09_mm", c.d_09 * 1e3).set("P_09_kN", 0.9 * c.Pmax * 1e-3)
-        .set("slope_I_kN_per_mm", c.slope_I * 1e-6).set("slope_II_kN_per_mm", c.slope_II * 1e-6)
-        .set("intercept_III_kN", c.intercept_III * 1e-3).set("d_tangent_mm", c.d_tangent * 1e3)
+    k.set("d_01_mm", c.d_01 * 1e3)
+        .set("P_01_kN", 0.1 * c.Pmax * 1e-3)
+        .set("d_04_mm", c.d_04 * 1e3)
+        .set("P_04_kN", 0.4 * c.Pmax * 1e-3)
+        .set("d_09_mm", c.d_09 * 1e3)
+        .set("P_09_kN", 0.9 * c.Pmax * 1e-3)
+        .set("slope_I_kN_per_mm", c.slope_I * 1e-6)
+        .set("slope_II_kN_per_mm", c.slope_II * 1e-6)
+        .set("intercept_III_kN", c.intercept_III * 1e-3)
+        .set("d_tangent_mm", c.d_tangent * 1e3)
         .set("d_I_III_mm", c.d_I_III * 1e3);
     o.set("construction", k);
   };
   using edem::specimens::shear_angle;
-  const auto evaluate = [&](shear_angle on, std::string& error) -> std::optional<edem::characteristic_values> {
+  const auto evaluate = [&](shear_angle on,
+                            std::string& error) -> std::optional<edem::characteristic_values> {
     try {
       return edem::specimens::evaluate_on_angle(
           on == shear_angle::actual ? recorded.actual_angle : ang, P, p);
@@ -312,15 +348,20 @@ int run(int argc, char** argv) {
   };
   std::string error, error_apparent;
   const std::optional<edem::characteristic_values> cv = evaluate(shear_angle::actual, error);
-  const std::optional<edem::characteristic_values> cv_apparent = evaluate(shear_angle::apparent, error_apparent);
+  const std::optional<edem::characteristic_values> cv_apparent =
+      evaluate(shear_angle::apparent, error_apparent);
   s.set("evaluated_on", edem::specimens::to_string(shear_angle::actual));
-  if (cv) values(s, *cv);
-  else s.set("error", "characteristic values could not be evaluated: " + error);
+  if (cv)
+    values(s, *cv);
+  else
+    s.set("error", "characteristic values could not be evaluated: " + error);
   {
     edem_examples::json_object a;
     a.set("evaluated_on", edem::specimens::to_string(shear_angle::apparent));
-    if (cv_apparent) values(a, *cv_apparent);
-    else a.set("error", "characteristic values could not be evaluated: " + error_apparent);
+    if (cv_apparent)
+      values(a, *cv_apparent);
+    else
+      a.set("error", "characteristic values could not be evaluated: " + error_apparent);
     s.set("apparent_angle", a);
   }
   // the same on load - drag: what the wall itself carries (particle damping acts on
@@ -330,8 +371,12 @@ int run(int argc, char** argv) {
     for (std::size_t k = 0; k < P.size(); ++k) carried[k] = P[k] - drag[k];
     const auto c = edem::specimens::evaluate_on_angle(recorded.actual_angle, carried, p);
     edem_examples::json_object dc;
-    dc.set("note", "characteristic values of (load - damping drag) on the actual angle: the wall without the drag")
-        .set("Pmax_kN", c.Pmax * 1e-3).set("Py_kN", c.Py * 1e-3).set("Pu_kN", c.Pu * 1e-3)
+    dc.set("note",
+           "characteristic values of (load - damping drag) on the actual angle: the wall without "
+           "the drag")
+        .set("Pmax_kN", c.Pmax * 1e-3)
+        .set("Py_kN", c.Py * 1e-3)
+        .set("Pu_kN", c.Pu * 1e-3)
         .set("Ds", c.Ds);
     if (c.P_1_150) dc.set("P1_150_kN", *c.P_1_150 * 1e-3);
     s.set("drag_corrected", dc);
@@ -352,7 +397,9 @@ int run(int argc, char** argv) {
     edem_examples::json_object r;
     r.set("rocking_at_Pmax_rad", rock_peak)
         .set("rocking_over_apparent_angle_at_Pmax",
-             rec.samples.empty() || rec.samples[at_peak].angle == 0.0 ? 0.0 : rock_peak / rec.samples[at_peak].angle)
+             rec.samples.empty() || rec.samples[at_peak].angle == 0.0
+                 ? 0.0
+                 : rock_peak / rec.samples[at_peak].angle)
         .set("max_left_foot_lift_mm", lift * 1e3)
         .set("max_right_foot_sink_mm", -sink * 1e3)
         .set("max_tie_rod_kN", rod * 1e-3);
@@ -362,8 +409,13 @@ int run(int argc, char** argv) {
   if (!failures.empty()) {
     const auto& f = failures.front();
     edem_examples::json_object ff;
-    ff.set("kind", f.kind()).set("id", f.id).set("x_m", f.x).set("y_m", f.y)
-        .set("time_s", f.time).set("displacement_mm", f.displacement * 1e3).set("load_kN", f.load * 1e-3);
+    ff.set("kind", f.kind())
+        .set("id", f.id)
+        .set("x_m", f.x)
+        .set("y_m", f.y)
+        .set("time_s", f.time)
+        .set("displacement_mm", f.displacement * 1e3)
+        .set("load_kN", f.load * 1e-3);
     s.set("first_failure", ff);
   } else {
     s.set_null("first_failure");
@@ -371,9 +423,14 @@ int run(int argc, char** argv) {
   std::vector<edem_examples::json_object> fl;
   for (const auto& f : failures) {
     edem_examples::json_object o;
-    o.set("order", f.order).set("kind", f.kind()).set("id", f.id)
-        .set("x_m", f.x).set("y_m", f.y).set("time_s", f.time)
-        .set("displacement_mm", f.displacement * 1e3).set("load_kN", f.load * 1e-3);
+    o.set("order", f.order)
+        .set("kind", f.kind())
+        .set("id", f.id)
+        .set("x_m", f.x)
+        .set("y_m", f.y)
+        .set("time_s", f.time)
+        .set("displacement_mm", f.displacement * 1e3)
+        .set("load_kN", f.load * 1e-3);
     fl.push_back(o);
   }
   s.set("failures", fl);
@@ -393,31 +450,48 @@ int run(int argc, char** argv) {
       .set("final_load_kN", P.empty() ? 0.0 : P.back() * 1e-3)
       .set("final_displacement_mm", d.empty() ? 0.0 : d.back() * 1e3);
   edem_examples::json_object par;
-  par.set("width_m", p.width).set("height_m", p.height).set("dimensions", "centre-lines")
-      .set("member_width_m", p.member_width).set("member_depth_m", p.member_depth)
-      .set("moe_Pa", p.moe).set("timber_density_kg_m3", p.timber_density)
-      .set("member_spacing_m", p.member_spacing).set("panel_thickness_m", p.panel_thickness)
-      .set("panel_shear_modulus_Pa", p.panel_shear_modulus).set("panel_density_kg_m3", p.panel_density)
-      .set("cell_m", p.cell).set("nail_spacing_m", p.nail_spacing).set("nail", "CN50 (Table 1)")
+  par.set("width_m", p.width)
+      .set("height_m", p.height)
+      .set("dimensions", "centre-lines")
+      .set("member_width_m", p.member_width)
+      .set("member_depth_m", p.member_depth)
+      .set("moe_Pa", p.moe)
+      .set("timber_density_kg_m3", p.timber_density)
+      .set("member_spacing_m", p.member_spacing)
+      .set("panel_thickness_m", p.panel_thickness)
+      .set("panel_shear_modulus_Pa", p.panel_shear_modulus)
+      .set("panel_density_kg_m3", p.panel_density)
+      .set("cell_m", p.cell)
+      .set("nail_spacing_m", p.nail_spacing)
+      .set("nail", "CN50 (Table 1)")
       .set("nail_d3_m", p.nail_d3)
-      .set("joint", "C120 (Table 2): tension side (tension only) + linear shear; compression by the bearing")
+      .set("joint",
+           "C120 (Table 2): tension side (tension only) + linear shear; compression by the bearing")
       .set("joint_shear_stiffness_N_per_m", p.joint_shear_stiffness)
       .set("bearing", edem::specimens::to_string(p.bearing))
       .set("bearing_stiffness_N_per_m", edem::bearing::initial_stiffness(wall.bearing_parameters()))
       .set("bearing_elastic_limit_N", wall.bearing_parameters().p1)
-      .set("bearing_e90_Pa", p.bearing_e90).set("bearing_fc90_Pa", p.bearing_fc90)
-      .set("bearing_kc90", p.bearing_kc90).set("bearing_post_yield_ratio", p.bearing_post_yield_ratio)
+      .set("bearing_e90_Pa", p.bearing_e90)
+      .set("bearing_fc90_Pa", p.bearing_fc90)
+      .set("bearing_kc90", p.bearing_kc90)
+      .set("bearing_post_yield_ratio", p.bearing_post_yield_ratio)
       .set("table2_bearing_beyond_d5", p.embedment_extend ? "extend" : "hold")
       .set("tie_rod", edem::specimens::to_string(p.tie_rod))
-      .set("tie_rod_diameter_m", p.tie_rod_diameter).set("tie_rod_modulus_Pa", p.tie_rod_modulus)
+      .set("tie_rod_diameter_m", p.tie_rod_diameter)
+      .set("tie_rod_modulus_Pa", p.tie_rod_modulus)
       .set("tie_rod_stiffness_N_per_m", wall.tie_rod_stiffness())
       .set("tie_rod_anchor_y_m", p.tie_rod_anchor_y)
       .set("load_at", p.load_at_column_top ? "column-top" : "beam")
-      .set("rod_stiffness_N_per_m", p.rod_stiffness).set("rod_length_m", p.rod_length)
-      .set("rod_point_mass_kg", p.rod_point_mass).set("rate_m_per_s", p.rate)
-      .set("max_displacement_m", p.max_displacement).set("dt_requested_s", p.dt)
-      .set("damping", "particle_viscous").set("damping_h", p.damping_h)
-      .set("record_interval_m", p.record_interval).set("vtk_every_steps", vtk_every);
+      .set("rod_stiffness_N_per_m", p.rod_stiffness)
+      .set("rod_length_m", p.rod_length)
+      .set("rod_point_mass_kg", p.rod_point_mass)
+      .set("rate_m_per_s", p.rate)
+      .set("max_displacement_m", p.max_displacement)
+      .set("dt_requested_s", p.dt)
+      .set("damping", "particle_viscous")
+      .set("damping_h", p.damping_h)
+      .set("record_interval_m", p.record_interval)
+      .set("vtk_every_steps", vtk_every);
   s.set("parameters", par);
   s.save(out / "summary.json");
 
@@ -426,8 +500,9 @@ int run(int argc, char** argv) {
     std::vector<double> P_kN;
     for (const double v : P) P_kN.push_back(v * 1e-3);
     edem_examples::svg_plot plot("Shear wall: load vs shear deformation angle",
-                            "shear deformation angle [rad]", "load [kN]");
-    plot.add_series("actual angle (rocking removed)", recorded.actual_angle, P_kN, {.colour = "#0072b2"});
+                                 "shear deformation angle [rad]", "load [kN]");
+    plot.add_series("actual angle (rocking removed)", recorded.actual_angle, P_kN,
+                    {.colour = "#0072b2"});
     plot.add_series("apparent angle", ang, P_kN, {.colour = "#999999", .dashed = true});
     if (cv) {
       const auto& c = *cv;
@@ -447,26 +522,36 @@ int run(int argc, char** argv) {
 
   // ----- table
   std::printf("\n  %llu steps, %.2f s wall, %.2f s CPU; %zu failures; max damping drag %.3f kN\n",
-              static_cast<unsigned long long>(steps), elapsed, cpu, failures.size(), max_drag * 1e-3);
+              static_cast<unsigned long long>(steps), elapsed, cpu, failures.size(),
+              max_drag * 1e-3);
   if (!failures.empty())
     std::printf("  first failure: %s %zu at (%.3f, %.3f) m, A at %.2f mm, load %.3f kN\n",
-                failures.front().kind(), failures.front().id, failures.front().x, failures.front().y,
-                failures.front().displacement * 1e3, failures.front().load * 1e-3);
+                failures.front().kind(), failures.front().id, failures.front().x,
+                failures.front().y, failures.front().displacement * 1e3,
+                failures.front().load * 1e-3);
   if (cv && cv_apparent) {
     const auto& c = *cv;
     const auto& a = *cv_apparent;
     std::printf("\n  characteristic values (docs/method.md 7)   actual angle   apparent angle\n");
-    std::printf("  Pmax [kN]                               %8.3f        %8.3f\n", c.Pmax * 1e-3, a.Pmax * 1e-3);
-    std::printf("  gamma at Pmax [rad]                     %8.4f        %8.4f\n", c.gamma_Pmax, a.gamma_Pmax);
-    std::printf("  Py [kN]                                 %8.3f        %8.3f\n", c.Py * 1e-3, a.Py * 1e-3);
-    std::printf("  Pu [kN]                                 %8.3f        %8.3f\n", c.Pu * 1e-3, a.Pu * 1e-3);
-    std::printf("  mu / Ds                           %6.3f / %.3f  %6.3f / %.3f\n", c.mu, c.Ds, a.mu, a.Ds);
+    std::printf("  Pmax [kN]                               %8.3f        %8.3f\n", c.Pmax * 1e-3,
+                a.Pmax * 1e-3);
+    std::printf("  gamma at Pmax [rad]                     %8.4f        %8.4f\n", c.gamma_Pmax,
+                a.gamma_Pmax);
+    std::printf("  Py [kN]                                 %8.3f        %8.3f\n", c.Py * 1e-3,
+                a.Py * 1e-3);
+    std::printf("  Pu [kN]                                 %8.3f        %8.3f\n", c.Pu * 1e-3,
+                a.Pu * 1e-3);
+    std::printf("  mu / Ds                           %6.3f / %.3f  %6.3f / %.3f\n", c.mu, c.Ds,
+                a.mu, a.Ds);
     if (c.P_1_150 && a.P_1_150)
-      std::printf("  P1/150 [kN]                             %8.3f        %8.3f\n", *c.P_1_150 * 1e-3, *a.P_1_150 * 1e-3);
+      std::printf("  P1/150 [kN]                             %8.3f        %8.3f\n",
+                  *c.P_1_150 * 1e-3, *a.P_1_150 * 1e-3);
     if (c.P_1_120 && a.P_1_120)
-      std::printf("  P1/120 [kN]                             %8.3f        %8.3f\n", *c.P_1_120 * 1e-3, *a.P_1_120 * 1e-3);
-    std::printf("  P0 [kN] / wall ratio              %6.3f / %.3f  %6.3f / %.3f  (P0 from %s)\n", c.P0 * 1e-3,
-                c.wall_ratio, a.P0 * 1e-3, a.wall_ratio, std::string(edem::to_string(c.P0_from)).c_str());
+      std::printf("  P1/120 [kN]                             %8.3f        %8.3f\n",
+                  *c.P_1_120 * 1e-3, *a.P_1_120 * 1e-3);
+    std::printf("  P0 [kN] / wall ratio              %6.3f / %.3f  %6.3f / %.3f  (P0 from %s)\n",
+                c.P0 * 1e-3, c.wall_ratio, a.P0 * 1e-3, a.wall_ratio,
+                std::string(edem::to_string(c.P0_from)).c_str());
   } else {
     std::fprintf(stderr, "shear_wall: characteristic values could not be evaluated: %s\n",
                  (cv ? error_apparent : error).c_str());
@@ -479,4 +564,6 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return edem_examples::guarded_main("shear_wall", argc, argv, run); }
+int main(int argc, char** argv) {
+  return edem_examples::guarded_main("shear_wall", argc, argv, run);
+}

@@ -18,12 +18,12 @@
 // Output directory: --out DIR (default results/two_rail_shear/).
 #include <edem_examples/example_main.hpp>
 
-#include <edem_examples/cli.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
+#include <edem/specimens/two_rail_shear.hpp>
+#include <edem_examples/cli.hpp>
 #include <edem_examples/json.hpp>
 #include <edem_examples/svg.hpp>
-#include <edem/specimens/two_rail_shear.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -50,8 +50,8 @@ int run(int argc, char** argv) {
       .option("length_mm", length_mm, "shear zone length along the rails [mm]", cli::greater(0))
       .option("gap_mm", gap_mm, "shear zone width between the rails [mm]", cli::greater(0))
       .option("cell_mm", cell_mm, "lattice cell size (largest side) [mm]", cli::greater(0))
-      .option("strain_permille", strain_permille, "rail displacement / gap at the end of the ramp [1e-3]",
-              cli::greater(0))
+      .option("strain_permille", strain_permille,
+              "rail displacement / gap at the end of the ramp [1e-3]", cli::greater(0))
       .option("zeta", p.zeta, "damping ratio of the first shear mode [-]",
               cli::below(0, 1).because("the run converges by under-damped decay"))
       .option("density", p.density, "density [kg/m^3]", cli::greater(0));
@@ -86,25 +86,25 @@ int run(int argc, char** argv) {
                              {t_ms, u_mm, F_kN, gam_pm, tau_MPa, tau_nom_MPa});
   {
     edem_examples::svg_plot plot("Two-rail shear: shear strain history", "time t [ms]",
-                            "shear strain [1e-3]");
+                                 "shear strain [1e-3]");
     plot.add_series("middle region (plane fit)", t_ms, gam_pm);
     plot.add_series("rails: u / gap", t_ms, gam_rail_pm, {.colour = "#666666", .dashed = true});
     plot.set_legend(edem_examples::legend_position::bottom_right);
     plot.save(out / "shear_history.svg");
   }
-  edem::io::write_csv_atomic(out / "stress_strain.csv",
-                             {"gamma_mid_permille", "tau_mid_MPa", "tau_nominal_MPa",
-                              "tau_theory_MPa"},
-                             {gam_pm, tau_MPa, tau_nom_MPa, [&] {
-                                std::vector<double> th;
-                                for (const double g : gam_pm) th.push_back(G * g * 1e-3 * 1e-6);
-                                return th;
-                              }()});
+  edem::io::write_csv_atomic(
+      out / "stress_strain.csv",
+      {"gamma_mid_permille", "tau_mid_MPa", "tau_nominal_MPa", "tau_theory_MPa"},
+      {gam_pm, tau_MPa, tau_nom_MPa, [&] {
+         std::vector<double> th;
+         for (const double g : gam_pm) th.push_back(G * g * 1e-3 * 1e-6);
+         return th;
+       }()});
   {
     const double gmax = *std::max_element(gam_pm.begin(), gam_pm.end());
     const std::vector<double> tx{0.0, gmax}, ty{0.0, G * gmax * 1e-3 * 1e-6};
     edem_examples::svg_plot plot("Two-rail shear: shear stress vs shear strain (middle region)",
-                            "shear strain gamma [1e-3]", "shear stress tau [MPa]");
+                                 "shear strain gamma [1e-3]", "shear stress tau [MPa]");
     plot.add_series("theory tau = G gamma", tx, ty, {.colour = "#d55e00", .line_width = 4.0});
     plot.add_series("simulation: tau in the middle", gam_pm, tau_MPa, {.colour = "#0072b2"});
     plot.add_series("simulation: nominal F / (L t)", gam_pm, tau_nom_MPa,
@@ -129,7 +129,8 @@ int run(int argc, char** argv) {
       const auto a = st.nodes[s][0], b = st.nodes[s][1];
       c.line(at(a, 0), at(a, 1), at(b, 0), at(b, 1), {.stroke = "#0072b2", .stroke_width = 0.6});
     }
-    for (const auto n : specimen.region()) c.marker(at(n, 0), at(n, 1), 2.5, {.stroke = "none", .fill = "#d55e00"});
+    for (const auto n : specimen.region())
+      c.marker(at(n, 0), at(n, 1), 2.5, {.stroke = "none", .fill = "#d55e00"});
     c.save(out / "deformed_shape.svg");
   }
 
@@ -155,8 +156,9 @@ int run(int argc, char** argv) {
 
   // ----- summary
   edem_examples::json_object s;
-  s.set("test", "two-rail shear: bottom rail fixed, top rail pushed along the rails, "
-                "strain and stress read in the middle region")
+  s.set("test",
+        "two-rail shear: bottom rail fixed, top rail pushed along the rails, "
+        "strain and stress read in the middle region")
       .set("G_GPa", G_GPa)
       .set("G_sim_GPa", main.g_sim * 1e-9)
       .set("rel_error", main.rel_error)
@@ -201,17 +203,20 @@ int run(int argc, char** argv) {
               main.g_nominal * 1e-9, 100 * (main.g_nominal - G) / G);
   std::printf("  nominal F/(L t) / (u/gap)     %9.5f   %+9.4f %%\n", main.g_rail * 1e-9,
               100 * (main.g_rail - G) / G);
-  std::printf("\n  main run: %s after %llu steps (%.4f s simulated); rail force %.3f kN at u = %.3f mm\n",
-              main.converged ? "converged" : "NOT converged",
-              static_cast<unsigned long long>(main.steps), main.time, main.rail_force * 1e-3,
-              main.rail_displacement * 1e3);
+  std::printf(
+      "\n  main run: %s after %llu steps (%.4f s simulated); rail force %.3f kN at u = %.3f mm\n",
+      main.converged ? "converged" : "NOT converged", static_cast<unsigned long long>(main.steps),
+      main.time, main.rail_force * 1e-3, main.rail_displacement * 1e3);
   std::printf("  kg fitted  %.6e m (%.6f x lattice relation kg = t (a^2+b^2)/(2ab) = %.4e m)\n",
               cal.kg, cal.kg / cal.kg_lattice, cal.kg_lattice);
-  std::printf("\n  wrote %s/{summary.json, history.csv, stress_strain.csv, kg_fit.csv, *.svg} in %.2f s\n",
-              out.string().c_str(), wall_s);
+  std::printf(
+      "\n  wrote %s/{summary.json, history.csv, stress_strain.csv, kg_fit.csv, *.svg} in %.2f s\n",
+      out.string().c_str(), wall_s);
   return main.converged ? 0 : 1;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) { return edem_examples::guarded_main("two_rail_shear", argc, argv, run); }
+int main(int argc, char** argv) {
+  return edem_examples::guarded_main("two_rail_shear", argc, argv, run);
+}

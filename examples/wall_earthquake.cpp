@@ -67,16 +67,16 @@
 #include <edem_examples/example_main.hpp>
 #include <edem_examples/wall_run.hpp>
 
-#include <edem_examples/cli.hpp>
 #include <edem/io/atomic_file.hpp>
 #include <edem/io/csv.hpp>
 #include <edem/io/ground_motion.hpp>
-#include <edem_examples/json.hpp>
-#include <edem_examples/svg.hpp>
 #include <edem/laws/trilinear.hpp>
 #include <edem/loading/ground_motion.hpp>
 #include <edem/loading/synthetic.hpp>
 #include <edem/specimens/shear_wall.hpp>
+#include <edem_examples/cli.hpp>
+#include <edem_examples/json.hpp>
+#include <edem_examples/svg.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -139,7 +139,8 @@ int run(int argc, char** argv) {
   shear_wall_params p;
   double pga_g = 0.0, quiet = 5.0, collapse_inv = 10.0, sample_ms = 5.0;
   double top_mass = 2000.0, d3_mm = p.nail_d3 * 1e3, noise_s = 20.0;
-  double cell_mm = p.cell * 1e3, spacing_mm = p.member_spacing * 1e3, nail_mm = p.nail_spacing * 1e3;
+  double cell_mm = p.cell * 1e3, spacing_mm = p.member_spacing * 1e3,
+         nail_mm = p.nail_spacing * 1e3;
   p.damping_h = 0.00036;  // ~5 % of critical in the sway mode (see the file comment)
   int vtk_every = 100000, seed = 1, checkpoint_every = 0;
   using edem_examples::cli;
@@ -150,13 +151,16 @@ int run(int argc, char** argv) {
           "results/wall_earthquake");
   cli.positional("RECORD", record_text, "ground-motion record file (default: the synthetic record)")
       .text("format", ro.format_text, "format of RECORD: at2|knet|jma|plain", "FORMAT")
-      .text("units", ro.unit_text, "acceleration unit of RECORD: g|gal|m/s^2 (default: the format's)", "UNIT")
+      .text("units", ro.unit_text,
+            "acceleration unit of RECORD: g|gal|m/s^2 (default: the format's)", "UNIT")
       .text("component", ro.component_text, "component of a JMA RECORD: ns|ew|ud", "ns|ew|ud")
       .option("pga-g", pga_g,
-              "scale the record to this PGA [g] (0: a RECORD as read, the synthetic one at 1.2 g)", cli::at_least(0))
+              "scale the record to this PGA [g] (0: a RECORD as read, the synthetic one at 1.2 g)",
+              cli::at_least(0))
       .option("top-mass-kg", top_mass, "storey mass on the beam [kg]", cli::at_least(0))
-      .option("h", p.damping_h, "particle viscous damping factor h [-]",
-              cli::within(0, 1).because("h = 1 is critical damping of a particle on its own springs"))
+      .option(
+          "h", p.damping_h, "particle viscous damping factor h [-]",
+          cli::within(0, 1).because("h = 1 is critical damping of a particle on its own springs"))
       .option("quiet-s", quiet, "zero acceleration appended after the record [s]", cli::at_least(0))
       .option("collapse-angle-inv", collapse_inv, "collapse at drift angle 1/N rad",
               cli::at_least(1).because("a collapse angle of at most 1 rad"))
@@ -164,38 +168,51 @@ int run(int argc, char** argv) {
       .option("d3-mm", d3_mm, "CN50 nail fracture slip D3 [mm]", cli::greater(0))
       .option("cell-mm", cell_mm, "panel lattice cell size (largest side) [mm]", cli::greater(0))
       .option("spacing-mm", spacing_mm, "frame particle spacing (largest) [mm]", cli::greater(0))
-      .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]", cli::greater(0))
+      .option("nail-spacing-mm", nail_mm, "nail spacing along the panel edges (largest) [mm]",
+              cli::greater(0))
       .option("noise-s", noise_s, "duration of the synthetic record [s]", cli::greater(0))
       .option("seed", seed, "seed of the synthetic record", cli::at_least(0))
       .option("vtk-every", vtk_every, "VTK snapshot every N steps (0: none)", cli::at_least(0))
       .option("checkpoint-every", checkpoint_every,
-              "save the run's state to OUT/checkpoint.edem every N steps (0: never)", cli::at_least(0))
+              "save the run's state to OUT/checkpoint.edem every N steps (0: never)",
+              cli::at_least(0))
       .flag("resume", resume, "continue the run in OUT from OUT/checkpoint.edem (same options)")
-      .epilog("A RECORD that is not a readable file of its --format is refused naming it (exit code 2).\n");
+      .epilog(
+          "A RECORD that is not a readable file of its --format is refused naming it (exit code "
+          "2).\n");
   if (!cli.parse(argc, argv)) return 0;
   if (!record_text.empty()) ro.record = record_text;
-  if (cli.given("format")) ro.format = edem_examples::parse_word("--format", ro.format_text, eio::parse_record_format);
-  if (cli.given("units")) ro.unit = edem_examples::parse_word("--units", ro.unit_text, ld::parse_accel_unit);
+  if (cli.given("format"))
+    ro.format = edem_examples::parse_word("--format", ro.format_text, eio::parse_record_format);
+  if (cli.given("units"))
+    ro.unit = edem_examples::parse_word("--units", ro.unit_text, ld::parse_accel_unit);
   if (cli.given("component")) {
     const std::string& v = ro.component_text;
     ro.component_given = true;
-    if (v == "ns" || v == "NS") ro.component = eio::jma_component::ns;
-    else if (v == "ew" || v == "EW") ro.component = eio::jma_component::ew;
-    else if (v == "ud" || v == "UD") ro.component = eio::jma_component::ud;
-    else throw std::invalid_argument("--component: '" + v + "' is not one of ns|ew|ud");
+    if (v == "ns" || v == "NS")
+      ro.component = eio::jma_component::ns;
+    else if (v == "ew" || v == "EW")
+      ro.component = eio::jma_component::ew;
+    else if (v == "ud" || v == "UD")
+      ro.component = eio::jma_component::ud;
+    else
+      throw std::invalid_argument("--component: '" + v + "' is not one of ns|ew|ud");
   }
 
   ld::ground_motion g;
   if (ro.record) {
-    if (!ro.format) throw std::invalid_argument("a RECORD needs --format (at2, knet, jma or plain)");
+    if (!ro.format)
+      throw std::invalid_argument("a RECORD needs --format (at2, knet, jma or plain)");
     g = edem_examples::read_input("RECORD", *ro.record, [&] {
       return eio::read_ground_motion(*ro.record, *ro.format, ro.unit, ro.component);
     });
   } else {
     if (ro.format || ro.unit || ro.component_given)
-      throw std::invalid_argument("--format, --units and --component describe a RECORD file, and no RECORD was given "
-                                  "(the synthetic record is used without one)");
-    g = ld::filtered_noise(0.3 * ld::standard_gravity, noise_s, 0.01, static_cast<std::uint64_t>(seed));
+      throw std::invalid_argument(
+          "--format, --units and --component describe a RECORD file, and no RECORD was given "
+          "(the synthetic record is used without one)");
+    g = ld::filtered_noise(0.3 * ld::standard_gravity, noise_s, 0.01,
+                           static_cast<std::uint64_t>(seed));
     if (pga_g == 0) pga_g = 1.2;  // the demo's synthetic record
   }
   if (pga_g > 0) g = ld::scaled_to_pga(std::move(g), pga_g * ld::standard_gravity);
@@ -213,13 +230,24 @@ int run(int argc, char** argv) {
   p.record_interval = sample_ms * 1e-3;
   const auto out = cli.out();
   edem_examples::run_settings settings;  // every option but --checkpoint-every
-  settings.add("RECORD", ro.record ? ro.record->string() : "(synthetic)").add("--format", ro.format_text)
-      .add("--units", ro.unit_text).add("--component", ro.component_text).add("--pga-g", pga_g)
-      .add("--noise-s", noise_s).add("--seed", seed).add("--quiet-s", quiet)
+  settings.add("RECORD", ro.record ? ro.record->string() : "(synthetic)")
+      .add("--format", ro.format_text)
+      .add("--units", ro.unit_text)
+      .add("--component", ro.component_text)
+      .add("--pga-g", pga_g)
+      .add("--noise-s", noise_s)
+      .add("--seed", seed)
+      .add("--quiet-s", quiet)
       .add("record data (fingerprint of the samples applied)", record_fingerprint(g))
-      .add("--top-mass-kg", top_mass).add("--h", p.damping_h).add("--collapse-angle-inv", collapse_inv)
-      .add("--sample-ms", sample_ms).add("--d3-mm", d3_mm).add("--cell-mm", cell_mm)
-      .add("--spacing-mm", spacing_mm).add("--nail-spacing-mm", nail_mm).add("--vtk-every", vtk_every);
+      .add("--top-mass-kg", top_mass)
+      .add("--h", p.damping_h)
+      .add("--collapse-angle-inv", collapse_inv)
+      .add("--sample-ms", sample_ms)
+      .add("--d3-mm", d3_mm)
+      .add("--cell-mm", cell_mm)
+      .add("--spacing-mm", spacing_mm)
+      .add("--nail-spacing-mm", nail_mm)
+      .add("--vtk-every", vtk_every);
   const edem_examples::checkpointing ckpt(out, checkpoint_every, resume,
                                           "edem examples/wall_earthquake run record v2", settings);
   const auto clock0 = std::chrono::steady_clock::now();
@@ -241,21 +269,23 @@ int run(int argc, char** argv) {
     edem_examples::report_resume(ckpt.file(), wall.model(), rec.samples.size(), rec.failures.size(),
                                  rec.snapshots.times.size());
   }
-  std::fprintf(stderr,
-               "wall earthquake: %s, %zu samples, PGA %.3f g, %.1f s + %.1f s quiet; storey mass %.0f kg; "
-               "%zu particles, dt %.3g s, %llu steps\n",
-               g.name.c_str(), g.time.size(), ld::pga(g) / ld::standard_gravity, ld::duration(g), quiet,
-               top_mass, wall.particle_count(), wall.dt(), static_cast<unsigned long long>(total));
+  std::fprintf(
+      stderr,
+      "wall earthquake: %s, %zu samples, PGA %.3f g, %.1f s + %.1f s quiet; storey mass %.0f kg; "
+      "%zu particles, dt %.3g s, %llu steps\n",
+      g.name.c_str(), g.time.size(), ld::pga(g) / ld::standard_gravity, ld::duration(g), quiet,
+      top_mass, wall.particle_count(), wall.dt(), static_cast<unsigned long long>(total));
 
   // the files; a resumed run first writes them again up to the checkpoint
-  eio::csv_writer drift_csv(out / "drift.csv", {"time_s", "ground_accel_m_per_s2", "drift_mm", "drift_angle_rad"});
+  eio::csv_writer drift_csv(out / "drift.csv",
+                            {"time_s", "ground_accel_m_per_s2", "drift_mm", "drift_angle_rad"});
   const auto drift_row = [&](const shear_wall_sample& s) {
     drift_csv.row(s.time, ag(s.time), s.displacement * 1e3, s.angle);
   };
   for (const auto& s : rec.samples) drift_row(s);
   drift_csv.flush();
-  edem_examples::failure_log fail_csv(out / "failures.csv", "order,time_s,drift_mm,kind,id,member,x_m,y_m", false,
-                                      rec.failures);
+  edem_examples::failure_log fail_csv(
+      out / "failures.csv", "order,time_s,drift_mm,kind,id,member,x_m,y_m", false, rec.failures);
   edem_examples::vtk_series<wall_type> vtk(out, vtk_every, rec.snapshots);
 
   edem_examples::progress progress(total, 10, wall.model().step_count(), clock0);
@@ -282,7 +312,8 @@ int run(int argc, char** argv) {
   vtk.finish(wall);  // the final shape
   drift_csv.close();
   fail_csv.close();
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
 
   const auto& failures = rec.failures;
   const double peak = rec.peak, t_peak = rec.t_peak;
@@ -303,33 +334,54 @@ int run(int argc, char** argv) {
 
   edem_examples::json_object s;
   s.set("test", "shear wall with storey mass under uniform base excitation (relative coordinates)");
-  s.set("record", g.name).set("record_pga_g", ld::pga(g) / ld::standard_gravity)
-      .set("record_duration_s", ld::duration(g)).set("quiet_s", quiet)
+  s.set("record", g.name)
+      .set("record_pga_g", ld::pga(g) / ld::standard_gravity)
+      .set("record_duration_s", ld::duration(g))
+      .set("quiet_s", quiet)
       .set("synthetic", !ro.record.has_value());
-  s.set("peak_drift_mm", peak * 1e3).set("peak_drift_angle_rad", peak / H).set("time_of_peak_drift_s", t_peak)
-      .set("residual_drift_mm", residual * 1e3).set("residual_drift_angle_rad", residual / H)
+  s.set("peak_drift_mm", peak * 1e3)
+      .set("peak_drift_angle_rad", peak / H)
+      .set("time_of_peak_drift_s", t_peak)
+      .set("residual_drift_mm", residual * 1e3)
+      .set("residual_drift_angle_rad", residual / H)
       .set("residual_definition", "mean drift over the last 1 s of the run");
-  if (!failures.empty()) s.set("time_of_first_failure_s", failures.front().time);
-  else s.set_null("time_of_first_failure_s");
-  s.set("n_failures", failures.size()).set("nails_failed", nails_failed).set("nails", wall.nails().size());
+  if (!failures.empty())
+    s.set("time_of_first_failure_s", failures.front().time);
+  else
+    s.set_null("time_of_first_failure_s");
+  s.set("n_failures", failures.size())
+      .set("nails_failed", nails_failed)
+      .set("nails", wall.nails().size());
   s.set("collapsed", collapsed)
-      .set("collapse_criterion", "peak drift angle >= " + std::to_string(collapse) +
-                                     " rad (1/" + std::to_string(collapse_inv) + "), or every nail failed")
+      .set("collapse_criterion", "peak drift angle >= " + std::to_string(collapse) + " rad (1/" +
+                                     std::to_string(collapse_inv) + "), or every nail failed")
       .set("stopped_early_at_twice_collapse_angle", stopped);
   std::vector<edem_examples::json_object> fl;
   for (const auto& f : failures) {
     edem_examples::json_object j;
-    j.set("order", f.order).set("kind", f.kind()).set("id", f.id).set("x_m", f.x).set("y_m", f.y)
+    j.set("order", f.order)
+        .set("kind", f.kind())
+        .set("id", f.id)
+        .set("x_m", f.x)
+        .set("y_m", f.y)
         .set("time_s", f.time);
     fl.push_back(j);
   }
   s.set("failures", fl);
-  s.set("steps", wall.model().step_count()).set("steps_this_run", steps)
-      .set("resumed_from_step", start_step).set("elapsed_s", elapsed).set("dt_s", wall.dt())
+  s.set("steps", wall.model().step_count())
+      .set("steps_this_run", steps)
+      .set("resumed_from_step", start_step)
+      .set("elapsed_s", elapsed)
+      .set("dt_s", wall.dt())
       .set("stable_dt_s", wall.stable_dt())
-      .set("particles", wall.particle_count()).set("top_mass_kg", top_mass).set("damping_h", p.damping_h)
-      .set("nail_law", "trilinear envelope (CN50) + slip_pinching").set("tie_rods", "both columns")
-      .set("formulation", "relative coordinates: -m a_g on every particle, supports fixed, damping on relative velocity");
+      .set("particles", wall.particle_count())
+      .set("top_mass_kg", top_mass)
+      .set("damping_h", p.damping_h)
+      .set("nail_law", "trilinear envelope (CN50) + slip_pinching")
+      .set("tie_rods", "both columns")
+      .set("formulation",
+           "relative coordinates: -m a_g on every particle, supports fixed, damping on relative "
+           "velocity");
   s.save(out / "summary.json");
 
   {
@@ -345,12 +397,15 @@ int run(int argc, char** argv) {
       ang.push_back(drift[k] / H);
       gs.push_back(gmax > 0 && dmax > 0 ? gacc[k] / gmax * dmax : 0.0);
     }
-    edem_examples::svg_plot plot("Shear wall under ground motion: top drift angle", "time [s]", "drift angle [rad]");
-    plot.add_series("ground acceleration (scaled to the plot)", t, gs, {.colour = "#bbbbbb", .line_width = 1.0});
+    edem_examples::svg_plot plot("Shear wall under ground motion: top drift angle", "time [s]",
+                                 "drift angle [rad]");
+    plot.add_series("ground acceleration (scaled to the plot)", t, gs,
+                    {.colour = "#bbbbbb", .line_width = 1.0});
     plot.add_series("drift angle", t, ang, {.colour = "#0072b2", .line_width = 1.5});
     for (const auto& f : failures) {
       const auto it = std::lower_bound(t.begin(), t.end(), f.time);
-      const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(it - t.begin()), t.size() - 1);
+      const std::size_t k =
+          std::min<std::size_t>(static_cast<std::size_t>(it - t.begin()), t.size() - 1);
       plot.annotate(f.time, ang[k], "", "#e69f00");
     }
     plot.add_hline(collapse, "collapse", "#d55e00");
@@ -358,17 +413,21 @@ int run(int argc, char** argv) {
     plot.set_legend(edem_examples::legend_position::bottom_right);
     plot.save(out / "drift.svg");
   }
-  std::printf("wall earthquake: %llu steps, %.1f s wall-clock; peak drift %.1f mm (1/%.0f rad) at %.2f s, "
-              "residual %.1f mm; %zu failures (first at %s s); collapsed: %s\n",
-              static_cast<unsigned long long>(steps), elapsed, peak * 1e3, peak > 0 ? H / peak : 0.0, t_peak,
-              residual * 1e3, failures.size(),
-              failures.empty() ? "-" : std::to_string(failures.front().time).c_str(), collapsed ? "yes" : "no");
-  std::printf("  wrote %s/{drift.csv, failures.csv, summary.json, drift.svg%s}\n", out.string().c_str(),
-              vtk ? ", wall.pvd, vtk/" : "");
+  std::printf(
+      "wall earthquake: %llu steps, %.1f s wall-clock; peak drift %.1f mm (1/%.0f rad) at %.2f s, "
+      "residual %.1f mm; %zu failures (first at %s s); collapsed: %s\n",
+      static_cast<unsigned long long>(steps), elapsed, peak * 1e3, peak > 0 ? H / peak : 0.0,
+      t_peak, residual * 1e3, failures.size(),
+      failures.empty() ? "-" : std::to_string(failures.front().time).c_str(),
+      collapsed ? "yes" : "no");
+  std::printf("  wrote %s/{drift.csv, failures.csv, summary.json, drift.svg%s}\n",
+              out.string().c_str(), vtk ? ", wall.pvd, vtk/" : "");
   ckpt.mark_finished(wall.model());
   return edem_examples::exit_ok;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) { return edem_examples::guarded_main("wall_earthquake", argc, argv, run); }
+int main(int argc, char** argv) {
+  return edem_examples::guarded_main("wall_earthquake", argc, argv, run);
+}

@@ -50,9 +50,10 @@
 // name is refused. --threads N (0: all cores) runs N cases at once; under MPI the cases are
 // spread over the ranks, one at a time per rank, rank 0 handing them out as ranks become free
 // and writing every file. (The default --threads 0 takes every core of the machine: give a
-// job-array task the cores it was allotted.) Job array: --case-range A:B runs only cases A..B-1 (`--list` shows
-// them; in hunt mode a case is a record, 0 the free vibration), every task into the same OUT
-// (or copy the case files together), then `--collect` writes the outputs from all case files.
+// job-array task the cores it was allotted.) Job array: --case-range A:B runs only cases A..B-1
+// (`--list` shows them; in hunt mode a case is a record, 0 the free vibration), every task into the
+// same OUT (or copy the case files together), then `--collect` writes the outputs from all case
+// files.
 //
 // Writes to --out DIR (default results/wall_ida/), from the case files there:
 //   ida.csv         record, scale, pga_g, sa_t1_g, peak_drift_rad, residual_drift_rad,
@@ -120,22 +121,24 @@ const double nan_v = std::numeric_limits<double>::quiet_NaN();
 
 /// Every option of the wall (wall_earthquake's).
 struct wall_options {
-  double top_mass = 2000;    ///< kg, storey mass on the beam
-  double h = 0.00036;        ///< -, particle damping (4.9 % in the sway mode, wall_earthquake.cpp)
-  double d3_mm = edem::specimens::shear_wall_params{}.nail_d3 * 1e3;                ///< mm, CN50 D3
-  double cell_mm = edem::specimens::shear_wall_params{}.cell * 1e3;                 ///< mm, panel cells
-  double spacing_mm = edem::specimens::shear_wall_params{}.member_spacing * 1e3;    ///< mm, frame particles
-  double nail_mm = edem::specimens::shear_wall_params{}.nail_spacing * 1e3;         ///< mm, nails
-  double sample_ms = 1.0;    ///< ms between drift samples
+  double top_mass = 2000;  ///< kg, storey mass on the beam
+  double h = 0.00036;      ///< -, particle damping (4.9 % in the sway mode, wall_earthquake.cpp)
+  double d3_mm = edem::specimens::shear_wall_params{}.nail_d3 * 1e3;  ///< mm, CN50 D3
+  double cell_mm = edem::specimens::shear_wall_params{}.cell * 1e3;   ///< mm, panel cells
+  double spacing_mm =
+      edem::specimens::shear_wall_params{}.member_spacing * 1e3;  ///< mm, frame particles
+  double nail_mm = edem::specimens::shear_wall_params{}.nail_spacing * 1e3;  ///< mm, nails
+  double sample_ms = 1.0;  ///< ms between drift samples
 
   /// The text that identifies the wall in every case's key. Change it with make_wall (the
   /// "set-up" version at least): a stored case is reused only under the same key, so a
   /// wall built differently must not keep the old text.
   [[nodiscard]] std::string describe() const {
     return "wall set-up v2 basic_shear_wall<trilinear_with<slip_pinching>> no-rod tie-rods "
-           "bearing=embedment tie-rod=rod top_mass_kg=" + num(top_mass) +
-           " h=" + num(h) + " d3_mm=" + num(d3_mm) + " cell_mm=" + num(cell_mm) + " spacing_mm=" +
-           num(spacing_mm) + " nail_spacing_mm=" + num(nail_mm) + " sample_ms=" + num(sample_ms);
+           "bearing=embedment tie-rod=rod top_mass_kg=" +
+           num(top_mass) + " h=" + num(h) + " d3_mm=" + num(d3_mm) + " cell_mm=" + num(cell_mm) +
+           " spacing_mm=" + num(spacing_mm) + " nail_spacing_mm=" + num(nail_mm) +
+           " sample_ms=" + num(sample_ms);
   }
   static std::string num(double v) { return ens::number_text(v); }
 };
@@ -160,8 +163,8 @@ std::unique_ptr<wall_type> make_wall(const wall_options& w, double duration) {
 
 /// The response of one run.
 struct shake_result {
-  double peak = 0;               ///< rad, max |drift| / height
-  double residual = nan_v;       ///< rad, mean drift over the last 1 s (NaN if collapsed)
+  double peak = 0;          ///< rad, max |drift| / height
+  double residual = nan_v;  ///< rad, mean drift over the last 1 s (NaN if collapsed)
   bool collapsed = false;
   std::size_t nails_failed = 0;
   double first_failure = nan_v;  ///< s
@@ -169,11 +172,13 @@ struct shake_result {
 };
 
 /// Shakes the wall with `g` (as scaled) followed by `quiet` s of rest; stops at collapse.
-shake_result shake(const wall_options& w, const ld::ground_motion& g, double quiet, double collapse_angle) {
+shake_result shake(const wall_options& w, const ld::ground_motion& g, double quiet,
+                   double collapse_angle) {
   const double duration = g.time.back() + quiet;
   auto wall = make_wall(w, duration);
   const auto ag = ld::acceleration_function(g);
-  wall->model().set_ground_acceleration([ag](double t) { return edem::vec<double, 2>(ag(t), 0.0); });
+  wall->model().set_ground_acceleration(
+      [ag](double t) { return edem::vec<double, 2>(ag(t), 0.0); });
   const double H = wall->params().height;
   shake_result r;
   double sum = 0;
@@ -204,10 +209,10 @@ shake_result shake(const wall_options& w, const ld::ground_motion& g, double qui
 
 /// The first period measured from a free vibration (see the file comment).
 struct free_vibration {
-  double period = 0;          ///< s
-  double damping_ratio = 0;   ///< -, from the logarithmic decrement
-  double amplitude = 0;       ///< rad, first peak of the free vibration
-  std::size_t periods = 0;    ///< periods averaged
+  double period = 0;         ///< s
+  double damping_ratio = 0;  ///< -, from the logarithmic decrement
+  double amplitude = 0;      ///< rad, first peak of the free vibration
+  std::size_t periods = 0;   ///< periods averaged
 };
 
 constexpr double fv_pulse_period = 0.4;  // s
@@ -217,15 +222,18 @@ free_vibration measure_period(const wall_options& w, double free_s) {
   const auto g = ld::sine_pulse(fv_pulse_g * g0, fv_pulse_period, 1, 1e-3, free_s);
   auto wall = make_wall(w, g.time.back());
   const auto ag = ld::acceleration_function(g);
-  wall->model().set_ground_acceleration([ag](double t) { return edem::vec<double, 2>(ag(t), 0.0); });
+  wall->model().set_ground_acceleration(
+      [ag](double t) { return edem::vec<double, 2>(ag(t), 0.0); });
   const double H = wall->params().height;
   std::vector<double> t, d;
-  wall->run([&](const wall_type&, const edem::specimens::shear_wall_sample& s) {
-    if (s.time > fv_pulse_period) {
-      t.push_back(s.time);
-      d.push_back(s.displacement / H);
-    }
-  }, {});
+  wall->run(
+      [&](const wall_type&, const edem::specimens::shear_wall_sample& s) {
+        if (s.time > fv_pulse_period) {
+          t.push_back(s.time);
+          d.push_back(s.displacement / H);
+        }
+      },
+      {});
   double mean = 0;
   for (const double x : d) mean += x;
   mean /= static_cast<double>(std::max<std::size_t>(d.size(), 1));
@@ -250,9 +258,11 @@ free_vibration measure_period(const wall_options& w, double free_s) {
   fv.period = (up[m] - up[0]) / static_cast<double>(m);
   fv.periods = m;
   fv.amplitude = peaks.front();
-  const double delta = std::log(peaks.front() / peaks[m - 1]) / static_cast<double>(std::max<std::size_t>(m - 1, 1));
-  fv.damping_ratio = m >= 2 && peaks[m - 1] > 0 ? delta / std::sqrt(4 * std::acos(-1.0) * std::acos(-1.0) + delta * delta)
-                                                : nan_v;
+  const double delta =
+      std::log(peaks.front() / peaks[m - 1]) / static_cast<double>(std::max<std::size_t>(m - 1, 1));
+  fv.damping_ratio = m >= 2 && peaks[m - 1] > 0
+                         ? delta / std::sqrt(4 * std::acos(-1.0) * std::acos(-1.0) + delta * delta)
+                         : nan_v;
   return fv;
 }
 
@@ -268,7 +278,7 @@ struct options {
   double record_s = 10, quiet_s = 3, collapse_inv = 10, fv_s = 2.5;
   bool hunt = false;
   std::vector<double> pga_grid{0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0};  // g
-  edem::hunt_fill_options hunt_options;  // in g
+  edem::hunt_fill_options hunt_options;                                // in g
   int threads = 0;
   std::size_t first = 0, last = std::numeric_limits<std::size_t>::max();
   bool range = false, collect = false, list = false;
@@ -280,14 +290,18 @@ std::vector<double> parse_list(const std::string& option, const std::string& tex
   std::vector<double> v;
   std::vector<std::string> parts{""};
   for (const char c : text) {
-    if (c == ',') parts.emplace_back();
-    else parts.back() += c;
+    if (c == ',')
+      parts.emplace_back();
+    else
+      parts.back() += c;
   }
   for (const auto& part : parts) {
     double x = 0;
     const auto r = std::from_chars(part.data(), part.data() + part.size(), x);
-    if (part.empty() || r.ec != std::errc() || r.ptr != part.data() + part.size() || !(x > 0) || !std::isfinite(x))
-      throw std::invalid_argument(option + ": '" + part + "' (in '" + text + "') is not a number > 0 [g]");
+    if (part.empty() || r.ec != std::errc() || r.ptr != part.data() + part.size() || !(x > 0) ||
+        !std::isfinite(x))
+      throw std::invalid_argument(option + ": '" + part + "' (in '" + text +
+                                  "') is not a number > 0 [g]");
     v.push_back(x);
   }
   std::sort(v.begin(), v.end());
@@ -308,19 +322,26 @@ std::size_t parse_index(const std::string& text, const std::string& what) {
 bool parse(int argc, char** argv, options& o) {
   auto& w = o.wall;
   auto& h = o.hunt_options;
-  h = {.first = 0.25, .step = 0.25, .step_increase = 0.125, .max_runs = 8, .tolerance = 0.1, .fill_tolerance = 0.25};
-  std::string records, format, units, component = "ns", scales = "grid", pga_grid = "0.5,0.75,1,1.25,1.5,1.75,2",
-                                                      case_range;
+  h = {.first = 0.25,
+       .step = 0.25,
+       .step_increase = 0.125,
+       .max_runs = 8,
+       .tolerance = 0.1,
+       .fill_tolerance = 0.25};
+  std::string records, format, units, component = "ns", scales = "grid",
+                                      pga_grid = "0.5,0.75,1,1.25,1.5,1.75,2", case_range;
   using edem_examples::cli;
   cli cli("wall_ida",
           "Incremental dynamic analysis of the shear wall with a storey mass over a\n"
           "record suite, and its collapse fragility.",
           "results/wall_ida");
-  cli.text("records", records, "a folder of record files (default: a seeded synthetic suite)", "DIR")
+  cli.text("records", records, "a folder of record files (default: a seeded synthetic suite)",
+           "DIR")
       .text("format", format, "format of the --records files: at2|knet|jma|plain", "FORMAT")
       .text("units", units, "acceleration unit of the --records files: g|gal|m/s^2", "UNIT")
       .text("component", component, "component of JMA records: ns|ew|ud", "ns|ew|ud")
-      .option("scales", scales, "intensities: every record at each --pga-grid level, or hunt-and-fill",
+      .option("scales", scales,
+              "intensities: every record at each --pga-grid level, or hunt-and-fill",
               {"grid", "hunt"})
       .text("pga-grid", pga_grid, "target PGAs [g], comma-separated, each > 0", "G1,G2,...")
       .text("case-range", case_range, "job array: run cases A..B-1 only", "A:B")
@@ -328,66 +349,82 @@ bool parse(int argc, char** argv, options& o) {
       .flag("list", o.list, "list the cases and exit")
       .option("n-records", o.n_records, "synthetic records in the suite", cli::at_least(1))
       .option("record-s", o.record_s, "duration of a synthetic record [s]", cli::greater(0))
-      .option("seed", o.seed, "seed of the first synthetic record (then +1, +2, ...)", cli::at_least(0))
-      .option("quiet-s", o.quiet_s, "zero acceleration appended to every record [s]", cli::at_least(0))
+      .option("seed", o.seed, "seed of the first synthetic record (then +1, +2, ...)",
+              cli::at_least(0))
+      .option("quiet-s", o.quiet_s, "zero acceleration appended to every record [s]",
+              cli::at_least(0))
       .option("collapse-angle-inv", o.collapse_inv, "collapse at drift angle 1/N rad",
               cli::at_least(1).because("a collapse angle of at most 1 rad"))
       .option("fv-s", o.fv_s, "free vibration measured for T1 [s]",
               cli::at_least(1).because("T1 needs at least 3 zero crossings of the ~0.4 s sway"))
-      .option("threads", o.threads, "cases run at once (0: one per core; MPI: one per rank)", cli::at_least(0))
+      .option("threads", o.threads, "cases run at once (0: one per core; MPI: one per rank)",
+              cli::at_least(0))
       .option("top-mass-kg", w.top_mass, "storey mass on the beam [kg]", cli::at_least(0))
-      .option("h", w.h, "particle viscous damping factor h [-]",
-              cli::within(0, 1).because("h = 1 is critical damping of a particle on its own springs"))
+      .option(
+          "h", w.h, "particle viscous damping factor h [-]",
+          cli::within(0, 1).because("h = 1 is critical damping of a particle on its own springs"))
       .option("d3-mm", w.d3_mm, "CN50 nail fracture slip D3 [mm]", cli::greater(0))
       .option("cell-mm", w.cell_mm, "panel lattice cell size (largest side) [mm]", cli::greater(0))
       .option("spacing-mm", w.spacing_mm, "frame particle spacing (largest) [mm]", cli::greater(0))
-      .option("nail-spacing-mm", w.nail_mm, "nail spacing along the panel edges (largest) [mm]", cli::greater(0))
+      .option("nail-spacing-mm", w.nail_mm, "nail spacing along the panel edges (largest) [mm]",
+              cli::greater(0))
       .option("sample-ms", w.sample_ms, "drift sampling interval [ms]", cli::greater(0))
       .option("hunt-first-g", h.first, "hunt-and-fill: first target PGA [g]", cli::greater(0))
       .option("hunt-step-g", h.step, "hunt-and-fill: first step [g]", cli::greater(0))
-      .option("hunt-step-increase-g", h.step_increase, "hunt-and-fill: growth of the step per run [g]",
-              cli::at_least(0))
+      .option("hunt-step-increase-g", h.step_increase,
+              "hunt-and-fill: growth of the step per run [g]", cli::at_least(0))
       .option("hunt-runs", h.max_runs, "hunt-and-fill: runs per record", cli::at_least(1))
-      .option("hunt-tolerance", h.tolerance, "hunt-and-fill: collapse bracket width / its upper end",
-              cli::greater(0))
-      .option("kill-after", o.kill_after, "(tests) kill this process (SIGKILL) after N cases ended; 0: never",
-              cli::at_least(0))
-      .epilog("--records DIR: a missing folder, or a file in it that is not a record of --format, is\n"
-              "refused naming it (exit code 2). Exit code 4: a case failed (the others are written).\n");
+      .option("hunt-tolerance", h.tolerance,
+              "hunt-and-fill: collapse bracket width / its upper end", cli::greater(0))
+      .option("kill-after", o.kill_after,
+              "(tests) kill this process (SIGKILL) after N cases ended; 0: never", cli::at_least(0))
+      .epilog(
+          "--records DIR: a missing folder, or a file in it that is not a record of --format, is\n"
+          "refused naming it (exit code 2). Exit code 4: a case failed (the others are "
+          "written).\n");
   if (!cli.parse(argc, argv)) return false;
   o.out = cli.out();
   if (cli.given("records")) {
     o.records = records;
     edem_examples::require_input_directory("--records", *o.records);
   }
-  if (cli.given("format")) o.format = edem_examples::parse_word("--format", format, eio::parse_record_format);
-  if (cli.given("units")) o.unit = edem_examples::parse_word("--units", units, ld::parse_accel_unit);
-  if (component == "ns" || component == "NS") o.component = eio::jma_component::ns;
-  else if (component == "ew" || component == "EW") o.component = eio::jma_component::ew;
-  else if (component == "ud" || component == "UD") o.component = eio::jma_component::ud;
-  else throw std::invalid_argument("--component: '" + component + "' is not one of ns|ew|ud");
+  if (cli.given("format"))
+    o.format = edem_examples::parse_word("--format", format, eio::parse_record_format);
+  if (cli.given("units"))
+    o.unit = edem_examples::parse_word("--units", units, ld::parse_accel_unit);
+  if (component == "ns" || component == "NS")
+    o.component = eio::jma_component::ns;
+  else if (component == "ew" || component == "EW")
+    o.component = eio::jma_component::ew;
+  else if (component == "ud" || component == "UD")
+    o.component = eio::jma_component::ud;
+  else
+    throw std::invalid_argument("--component: '" + component + "' is not one of ns|ew|ud");
   o.hunt = scales == "hunt";
   if (cli.given("pga-grid")) o.pga_grid = parse_list("--pga-grid", pga_grid);
   if (cli.given("case-range")) {
     const std::string& v = case_range;
     const auto colon = v.find(':');
-    if (colon == std::string::npos) throw std::invalid_argument("--case-range: '" + v + "': expected A:B");
+    if (colon == std::string::npos)
+      throw std::invalid_argument("--case-range: '" + v + "': expected A:B");
     o.first = parse_index(v.substr(0, colon), "A");
     o.last = parse_index(v.substr(colon + 1), "B");
     if (o.last <= o.first) throw std::invalid_argument("--case-range: '" + v + "': expected A < B");
     o.range = true;
   }
   edem::validate(h);
-  if (o.records && !o.format) throw std::invalid_argument("--records needs --format (at2, knet, jma or plain)");
-  if (o.threads == 0) o.threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  if (o.records && !o.format)
+    throw std::invalid_argument("--records needs --format (at2, knet, jma or plain)");
+  if (o.threads == 0)
+    o.threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   return true;
 }
 
 // ---------------------------------------------------------------- the suite
 
 struct suite_record {
-  std::string name;      ///< CSV-safe
-  ld::ground_motion g;   ///< as read / generated
+  std::string name;     ///< CSV-safe
+  ld::ground_motion g;  ///< as read / generated
   std::string fingerprint;
 };
 
@@ -407,11 +444,13 @@ std::vector<suite_record> make_records(const options& o) {
     for (const auto& e : std::filesystem::directory_iterator(*o.records))
       if (e.is_regular_file()) files.push_back(e.path());
     std::sort(files.begin(), files.end());
-    if (files.empty()) throw std::invalid_argument("--records " + o.records->string() + ": no files in it");
+    if (files.empty())
+      throw std::invalid_argument("--records " + o.records->string() + ": no files in it");
     for (const auto& f : files) {
       suite_record r;
-      r.g = edem_examples::read_input("--records file", f,
-                                      [&] { return eio::read_ground_motion(f, *o.format, o.unit, o.component); });
+      r.g = edem_examples::read_input("--records file", f, [&] {
+        return eio::read_ground_motion(f, *o.format, o.unit, o.component);
+      });
       r.name = f.filename().string();
       for (char& c : r.name)
         if (c == ',' || c == '"' || c == '|' || static_cast<unsigned char>(c) < 32) c = '_';
@@ -443,39 +482,54 @@ struct case_def {
 
 class suite {
  public:
-  suite(const options& o, std::vector<suite_record> records) : m_o(o), m_records(std::move(records)) {}
+  suite(const options& o, std::vector<suite_record> records)
+      : m_o(o), m_records(std::move(records)) {}
 
   [[nodiscard]] const std::vector<suite_record>& records() const { return m_records; }
 
   [[nodiscard]] ens::case_spec spec(const case_def& c) const {
     const std::string common = "wall_ida v1|edem " + std::to_string(edem::version_major) + "." +
-                               std::to_string(edem::version_minor) + "." + std::to_string(edem::version_patch) + "|" + m_o.wall.describe();
+                               std::to_string(edem::version_minor) + "." +
+                               std::to_string(edem::version_patch) + "|" + m_o.wall.describe();
     if (c.free_vibration)
-      return {"free_vibration", common + "|free vibration after a " + num(fv_pulse_g) + " g one-cycle sine pulse of " +
-                                    num(fv_pulse_period) + " s, " + num(m_o.fv_s) + " s"};
+      return {"free_vibration", common + "|free vibration after a " + num(fv_pulse_g) +
+                                    " g one-cycle sine pulse of " + num(fv_pulse_period) + " s, " +
+                                    num(m_o.fv_s) + " s"};
     const auto& r = m_records[c.record];
     char id[64];
     std::snprintf(id, sizeof id, "r%03zu_pga", c.record);
-    return {id + num(c.level), common + "|record " + r.name + " " + r.fingerprint + "|pga_g=" + num(c.level) +
-                                   "|quiet_s=" + num(m_o.quiet_s) + "|collapse_angle_inv=" + num(m_o.collapse_inv)};
+    return {id + num(c.level), common + "|record " + r.name + " " + r.fingerprint +
+                                   "|pga_g=" + num(c.level) + "|quiet_s=" + num(m_o.quiet_s) +
+                                   "|collapse_angle_inv=" + num(m_o.collapse_inv)};
   }
 
   /// The scale factor that brings record r to `level` g.
-  [[nodiscard]] double scale(const case_def& c) const { return c.level * g0 / ld::pga(m_records[c.record].g); }
+  [[nodiscard]] double scale(const case_def& c) const {
+    return c.level * g0 / ld::pga(m_records[c.record].g);
+  }
 
   [[nodiscard]] ens::row run(const case_def& c) const {
     ens::row row;
     if (c.free_vibration) {
       const auto fv = measure_period(m_o.wall, m_o.fv_s);
-      row.add("period_s", fv.period).add("damping_ratio", fv.damping_ratio).add("amplitude_rad", fv.amplitude)
+      row.add("period_s", fv.period)
+          .add("damping_ratio", fv.damping_ratio)
+          .add("amplitude_rad", fv.amplitude)
           .add("periods", fv.periods);
       return row;
     }
     const double s = scale(c);
-    const auto r = shake(m_o.wall, ld::scaled(m_records[c.record].g, s), m_o.quiet_s, 1.0 / m_o.collapse_inv);
-    row.add("record", m_records[c.record].name).add("pga_target_g", c.level).add("scale", s)
-        .add("peak_drift_rad", r.peak).add("residual_drift_rad", r.residual).add("collapsed", r.collapsed)
-        .add("nails_failed", r.nails_failed).add("first_failure_s", r.first_failure).add("end_s", r.end);
+    const auto r =
+        shake(m_o.wall, ld::scaled(m_records[c.record].g, s), m_o.quiet_s, 1.0 / m_o.collapse_inv);
+    row.add("record", m_records[c.record].name)
+        .add("pga_target_g", c.level)
+        .add("scale", s)
+        .add("peak_drift_rad", r.peak)
+        .add("residual_drift_rad", r.residual)
+        .add("collapsed", r.collapsed)
+        .add("nails_failed", r.nails_failed)
+        .add("first_failure_s", r.first_failure)
+        .add("end_s", r.end);
     return row;
   }
 
@@ -507,13 +561,16 @@ std::string clock_text(double s) {
   if (!std::isfinite(s)) return "-";
   const auto t = static_cast<long long>(std::llround(s));
   char b[32];
-  if (t >= 3600) std::snprintf(b, sizeof b, "%lld:%02lld:%02lld", t / 3600, t / 60 % 60, t % 60);
-  else std::snprintf(b, sizeof b, "%lld:%02lld", t / 60, t % 60);
+  if (t >= 3600)
+    std::snprintf(b, sizeof b, "%lld:%02lld:%02lld", t / 3600, t / 60 % 60, t % 60);
+  else
+    std::snprintf(b, sizeof b, "%lld:%02lld", t / 60, t % 60);
   return b;
 }
 
 /// The progress line of a case that ended (rank 0).
-void print_progress(const ens::progress_info& p, const std::string& round, bool mpi, int kill_after) {
+void print_progress(const ens::progress_info& p, const std::string& round, bool mpi,
+                    int kill_after) {
   const auto& o = *p.outcome;
   std::string what;
   if (o.state == ens::case_state::failed) {
@@ -529,9 +586,9 @@ void print_progress(const ens::progress_info& p, const std::string& round, bool 
     what = b;
   }
   const std::string where = mpi ? " on rank " + std::to_string(o.rank) : "";
-  std::fprintf(stderr, "wall_ida: %s[%3zu/%3zu] %-22s %s  (%.1f s%s)  elapsed %s, ETA %s\n", round.c_str(), p.ended,
-               p.to_run, p.spec->id.c_str(), what.c_str(), o.run_time_s, where.c_str(),
-               clock_text(p.elapsed_s).c_str(), clock_text(p.eta_s).c_str());
+  std::fprintf(stderr, "wall_ida: %s[%3zu/%3zu] %-22s %s  (%.1f s%s)  elapsed %s, ETA %s\n",
+               round.c_str(), p.ended, p.to_run, p.spec->id.c_str(), what.c_str(), o.run_time_s,
+               where.c_str(), clock_text(p.elapsed_s).c_str(), clock_text(p.eta_s).c_str());
   if (kill_after > 0 && p.ended >= static_cast<std::size_t>(kill_after)) {
     std::fflush(stderr);
 #ifdef SIGKILL
@@ -558,7 +615,9 @@ suite_result run_suite(const options& o, const suite& s, const executor& ex) {
   ro.threads = o.threads;
   std::string round;
   if (ex.rank == 0)
-    ro.on_case_end = [&](const ens::progress_info& p) { print_progress(p, round, ex.size > 1, o.kill_after); };
+    ro.on_case_end = [&](const ens::progress_info& p) {
+      print_progress(p, round, ex.size > 1, o.kill_after);
+    };
   const auto execute = [&](const std::vector<case_def>& defs, std::size_t first, std::size_t last) {
     std::vector<ens::case_spec> specs;
     for (const auto& d : defs) specs.push_back(s.spec(d));
@@ -568,7 +627,8 @@ suite_result run_suite(const options& o, const suite& s, const executor& ex) {
     } else {
       ro.first = first;
       ro.last = last;
-      out = ex(specs, [&](std::size_t k) { return s.run(defs[k]); }, ro);
+      out = ex(
+          specs, [&](std::size_t k) { return s.run(defs[k]); }, ro);
     }
     for (std::size_t k = 0; k < defs.size(); ++k) {
       res.failed += out[k].state == ens::case_state::failed ? 1 : 0;
@@ -581,9 +641,11 @@ suite_result run_suite(const options& o, const suite& s, const executor& ex) {
   if (!o.hunt) {
     std::vector<case_def> defs{{.free_vibration = true}};
     for (std::size_t r = 0; r < nr; ++r)
-      for (const double level : o.pga_grid) defs.push_back({.free_vibration = false, .record = r, .level = level});
+      for (const double level : o.pga_grid)
+        defs.push_back({.free_vibration = false, .record = r, .level = level});
     if (o.list) {
-      for (std::size_t k = 0; k < defs.size(); ++k) std::printf("%zu %s\n", k, s.spec(defs[k]).id.c_str());
+      for (std::size_t k = 0; k < defs.size(); ++k)
+        std::printf("%zu %s\n", k, s.spec(defs[k]).id.c_str());
       return res;
     }
     execute(defs, o.first, o.last);
@@ -592,7 +654,8 @@ suite_result run_suite(const options& o, const suite& s, const executor& ex) {
   // hunt-and-fill: case (unit) 0 is the free vibration, 1 + r record r
   if (o.list) {
     std::printf("0 free_vibration\n");
-    for (std::size_t r = 0; r < nr; ++r) std::printf("%zu %s (hunt-and-fill)\n", r + 1, s.records()[r].name.c_str());
+    for (std::size_t r = 0; r < nr; ++r)
+      std::printf("%zu %s (hunt-and-fill)\n", r + 1, s.records()[r].name.c_str());
     return res;
   }
   const auto selected = [&](std::size_t unit) { return unit >= o.first && unit < o.last; };
@@ -604,8 +667,10 @@ suite_result run_suite(const options& o, const suite& s, const executor& ex) {
     if (k == 1 && selected(0)) defs.push_back({.free_vibration = true});
     for (std::size_t r = 0; r < nr; ++r) {
       if (!active[r]) continue;
-      if (const auto next = edem::hunt_fill_next(history[r], o.hunt_options)) defs.push_back({.free_vibration = false, .record = r, .level = *next});
-      else active[r] = false;
+      if (const auto next = edem::hunt_fill_next(history[r], o.hunt_options))
+        defs.push_back({.free_vibration = false, .record = r, .level = *next});
+      else
+        active[r] = false;
     }
     if (defs.empty()) break;
     round = "round " + std::to_string(k) + " ";
@@ -613,8 +678,10 @@ suite_result run_suite(const options& o, const suite& s, const executor& ex) {
     for (std::size_t j = 0; j < defs.size(); ++j) {
       if (defs[j].free_vibration) continue;
       const auto r = defs[j].record;
-      if (out[j].done()) history[r].push_back({defs[j].level, out[j].result.text("collapsed") == "1"});
-      else active[r] = false;  // failed, or (collect) not run yet: the record stops here
+      if (out[j].done())
+        history[r].push_back({defs[j].level, out[j].result.text("collapsed") == "1"});
+      else
+        active[r] = false;  // failed, or (collect) not run yet: the record stops here
     }
   }
   return res;
@@ -638,12 +705,16 @@ struct fit_result {
   std::size_t records = 0, collapsed = 0;
 };
 
-fit_result fit_capacities(const std::vector<ida_point>& pts, std::size_t nr, bool sa, std::string im) {
+fit_result fit_capacities(const std::vector<ida_point>& pts, std::size_t nr, bool sa,
+                          std::string im) {
   fit_result f;
   f.im = std::move(im);
-  f.method = "maximum likelihood, lognormal collapse capacities per record, interval-censored between the "
-             "highest intensity that did not collapse and the lowest that did (right-censored if the record "
-             "never collapsed, left-censored if it collapsed at its lowest); analysis/fragility.hpp fit_capacities";
+  f.method =
+      "maximum likelihood, lognormal collapse capacities per record, interval-censored between the "
+      "highest intensity that did not collapse and the lowest that did (right-censored if the "
+      "record "
+      "never collapsed, left-censored if it collapsed at its lowest); analysis/fragility.hpp "
+      "fit_capacities";
   std::vector<edem::capacity_interval> caps;
   for (std::size_t r = 0; r < nr; ++r) {
     std::vector<edem::collapse_trial> t;
@@ -666,8 +737,9 @@ fit_result fit_capacities(const std::vector<ida_point>& pts, std::size_t nr, boo
 fit_result fit_trials(const std::vector<ida_point>& pts, bool sa, std::string im) {
   fit_result f;
   f.im = std::move(im);
-  f.method = "maximum likelihood, every run an independent Bernoulli trial at its intensity (Baker 2015); "
-             "analysis/fragility.hpp fit_trials";
+  f.method =
+      "maximum likelihood, every run an independent Bernoulli trial at its intensity (Baker 2015); "
+      "analysis/fragility.hpp fit_trials";
   std::vector<edem::collapse_trial> t;
   for (const auto& p : pts) {
     t.push_back({sa ? p.sa : p.pga, p.collapsed});
@@ -683,24 +755,32 @@ fit_result fit_trials(const std::vector<ida_point>& pts, bool sa, std::string im
   return f;
 }
 
-void write_ida_csv(const std::filesystem::path& file, const std::vector<ida_point>& pts, const suite& s) {
-  std::string text = "record,scale,pga_g,sa_t1_g,peak_drift_rad,residual_drift_rad,collapsed,nails_failed,"
-                     "first_failure_s,end_s,run_time_s\n";
+void write_ida_csv(const std::filesystem::path& file, const std::vector<ida_point>& pts,
+                   const suite& s) {
+  std::string text =
+      "record,scale,pga_g,sa_t1_g,peak_drift_rad,residual_drift_rad,collapsed,nails_failed,"
+      "first_failure_s,end_s,run_time_s\n";
   const auto num = [](double v) { return ens::number_text(v); };
   for (const auto& p : pts) {
     const auto& r = p.outcome->result;
-    text += s.records()[p.record].name + "," + num(p.scale) + "," + num(p.pga) + "," + num(p.sa) + "," + num(p.peak) +
-            "," + num(p.residual) + "," + (p.collapsed ? "1" : "0") + "," + r.text("nails_failed") + "," +
-            r.text("first_failure_s") + "," + r.text("end_s") + "," + num(p.outcome->run_time_s) + "\n";
+    text += s.records()[p.record].name + "," + num(p.scale) + "," + num(p.pga) + "," + num(p.sa) +
+            "," + num(p.peak) + "," + num(p.residual) + "," + (p.collapsed ? "1" : "0") + "," +
+            r.text("nails_failed") + "," + r.text("first_failure_s") + "," + r.text("end_s") + "," +
+            num(p.outcome->run_time_s) + "\n";
   }
   eio::write_file_atomic(file, text);
 }
 
 edem_examples::json_object fit_json(const fit_result& f) {
   edem_examples::json_object j;
-  j.set("im", f.im).set("method", f.method).set("records_or_runs", f.records).set("collapsed", f.collapsed);
+  j.set("im", f.im)
+      .set("method", f.method)
+      .set("records_or_runs", f.records)
+      .set("collapsed", f.collapsed);
   if (f.fit) {
-    j.set("median", f.fit->median).set("dispersion", f.fit->dispersion).set("log_likelihood", f.fit->log_likelihood)
+    j.set("median", f.fit->median)
+        .set("dispersion", f.fit->dispersion)
+        .set("log_likelihood", f.fit->log_likelihood)
         .set("dispersion_at_lower_bound", f.fit->dispersion_at_bound);
   } else {
     j.set_null("median").set_null("dispersion").set("no_fit", f.why_not);
@@ -708,25 +788,29 @@ edem_examples::json_object fit_json(const fit_result& f) {
   return j;
 }
 
-void write_fragility(const std::filesystem::path& file, const options& o, const std::optional<ens::row>& fv,
-                     const std::vector<fit_result>& fits, std::size_t done, std::size_t total, double run_time) {
+void write_fragility(const std::filesystem::path& file, const options& o,
+                     const std::optional<ens::row>& fv, const std::vector<fit_result>& fits,
+                     std::size_t done, std::size_t total, double run_time) {
   edem_examples::json_object j;
   j.set("complete", done == total).set("cases_finished", done).set("cases", total);
   if (fv) {
     j.set("first_period_s", fv->number("period_s"));
     const double z = fv->number("damping_ratio");
     if (std::isfinite(z)) j.set("first_mode_damping_ratio", z);
-    j.set("first_period_method",
-          "free vibration of the model after a one-cycle sine pulse (" + ens::number_text(fv_pulse_g) +
-              " g, " + ens::number_text(fv_pulse_period) + " s): mean period between upward zero "
-              "crossings of the top drift over " + fv->text("periods") + " periods; damping ratio from the "
-              "logarithmic decrement of the peaks")
+    j.set("first_period_method", "free vibration of the model after a one-cycle sine pulse (" +
+                                     ens::number_text(fv_pulse_g) + " g, " +
+                                     ens::number_text(fv_pulse_period) +
+                                     " s): mean period between upward zero "
+                                     "crossings of the top drift over " +
+                                     fv->text("periods") +
+                                     " periods; damping ratio from the "
+                                     "logarithmic decrement of the peaks")
         .set("free_vibration_amplitude_rad", fv->number("amplitude_rad"));
   } else {
     j.set_null("first_period_s");
   }
-  j.set("collapse_criterion", "peak drift angle >= 1/" + ens::number_text(o.collapse_inv) +
-                                  " rad, or every nail failed")
+  j.set("collapse_criterion",
+        "peak drift angle >= 1/" + ens::number_text(o.collapse_inv) + " rad, or every nail failed")
       .set("scaling", o.hunt ? "hunt-and-fill on the target PGA" : "fixed grid of target PGAs");
   j.set("fragility", fit_json(fits[0]));
   std::vector<edem_examples::json_object> alt;
@@ -737,18 +821,21 @@ void write_fragility(const std::filesystem::path& file, const options& o, const 
 }
 
 /// ida.svg: the IDA curves beside the fragility (two plots side by side in one SVG).
-void write_figure(const std::filesystem::path& file, const std::vector<ida_point>& pts, const suite& s,
-                  const fit_result& fit, const fit_result& trials, bool sa, double collapse) {
+void write_figure(const std::filesystem::path& file, const std::vector<ida_point>& pts,
+                  const suite& s, const fit_result& fit, const fit_result& trials, bool sa,
+                  double collapse) {
   const std::size_t nr = s.records().size();
   const char* im = sa ? "Sa(T1, 5 %) [g]" : "PGA [g]";
-  edem_examples::svg_plot curves("IDA curves, " + std::to_string(nr) + " records (flat: collapse)", "peak drift angle [rad]", im);
+  edem_examples::svg_plot curves("IDA curves, " + std::to_string(nr) + " records (flat: collapse)",
+                                 "peak drift angle [rad]", im);
   curves.set_legend(edem_examples::legend_position::none);
   double xmax = collapse * 1.3, ymax = 0;  // ymax: the highest intensity drawn
   for (std::size_t r = 0; r < nr; ++r) {
     std::vector<std::pair<double, double>> up;  // (im, drift) up to the first collapse
     const ida_point* first_collapse = nullptr;
     for (const auto& p : pts)
-      if (p.record == r && p.collapsed && (!first_collapse || (sa ? p.sa < first_collapse->sa : p.pga < first_collapse->pga)))
+      if (p.record == r && p.collapsed &&
+          (!first_collapse || (sa ? p.sa < first_collapse->sa : p.pga < first_collapse->pga)))
         first_collapse = &p;
     const double cap = first_collapse ? (sa ? first_collapse->sa : first_collapse->pga) : nan_v;
     for (const auto& p : pts) {
@@ -770,7 +857,9 @@ void write_figure(const std::filesystem::path& file, const std::vector<ida_point
       y.push_back(cap);
       ymax = std::max(ymax, cap);
     }
-    curves.add_series(s.records()[r].name, x, y, {.colour = "", .line_width = 1.5, .line = true, .markers = true, .marker_radius = 2.5});
+    curves.add_series(
+        s.records()[r].name, x, y,
+        {.colour = "", .line_width = 1.5, .line = true, .markers = true, .marker_radius = 2.5});
   }
   curves.add_vline(collapse, "collapse", "#d55e00");
   curves.set_x_range(0, xmax);
@@ -779,7 +868,8 @@ void write_figure(const std::filesystem::path& file, const std::vector<ida_point
   edem_examples::svg_plot frag("Collapse fragility", im, "P(collapse)");
   frag.set_y_range(0, 1);
   // to where the fitted curve is nearly 1 (2.5 dispersions above the median: P = 0.994)
-  const double frag_max = 1.05 * std::max(ymax, fit.fit ? fit.fit->median * std::exp(2.5 * fit.fit->dispersion) : 0.0);
+  const double frag_max =
+      1.05 * std::max(ymax, fit.fit ? fit.fit->median * std::exp(2.5 * fit.fit->dispersion) : 0.0);
   if (frag_max > 0) {
     std::vector<double> x, yc, yt;
     for (int k = 0; k <= 200; ++k) {
@@ -789,10 +879,13 @@ void write_figure(const std::filesystem::path& file, const std::vector<ida_point
       yt.push_back(trials.fit ? trials.fit->probability(v) : nan_v);
     }
     if (fit.fit)
-      frag.add_series("lognormal ML, capacities (median " + ens::number_text(std::round(fit.fit->median * 1000) / 1000) +
-                          ", beta " + ens::number_text(std::round(fit.fit->dispersion * 1000) / 1000) + ")",
+      frag.add_series("lognormal ML, capacities (median " +
+                          ens::number_text(std::round(fit.fit->median * 1000) / 1000) + ", beta " +
+                          ens::number_text(std::round(fit.fit->dispersion * 1000) / 1000) + ")",
                       x, yc, {.colour = "#0072b2"});
-    if (trials.fit) frag.add_series("lognormal ML, runs as trials", x, yt, {.colour = "#999999", .line_width = 1.5, .dashed = true});
+    if (trials.fit)
+      frag.add_series("lognormal ML, runs as trials", x, yt,
+                      {.colour = "#999999", .line_width = 1.5, .dashed = true});
     frag.set_x_range(0, frag_max);
   }
   // the records' capacities (bracket middles) at plotting positions (i - 0.5) / n
@@ -805,8 +898,10 @@ void write_figure(const std::filesystem::path& file, const std::vector<ida_point
         if (p.record == r) t.push_back({sa ? p.sa : p.pga, p.collapsed});
       if (t.empty()) continue;
       const auto c = edem::capacity_of(t);
-      if (std::isfinite(c.upper)) mids.push_back(c.lower > 0 ? std::sqrt(c.lower * c.upper) : c.upper);
-      else mids.push_back(std::numeric_limits<double>::infinity());
+      if (std::isfinite(c.upper))
+        mids.push_back(c.lower > 0 ? std::sqrt(c.lower * c.upper) : c.upper);
+      else
+        mids.push_back(std::numeric_limits<double>::infinity());
     }
     std::sort(mids.begin(), mids.end());
     for (std::size_t i = 0; i < mids.size(); ++i)
@@ -829,9 +924,12 @@ void write_figure(const std::filesystem::path& file, const std::vector<ida_point
     }
     return svg;
   };
-  std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1440\" height=\"480\" viewBox=\"0 0 1440 480\">\n";
+  std::string out =
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1440\" height=\"480\" viewBox=\"0 0 1440 "
+      "480\">\n";
   out += "<g>\n" + inner(curves.render(), "-ida") + "</g>\n";
-  out += "<g transform=\"translate(720 0)\">\n" + inner(frag.render(), "-fragility") + "</g>\n</svg>\n";
+  out += "<g transform=\"translate(720 0)\">\n" + inner(frag.render(), "-fragility") +
+         "</g>\n</svg>\n";
   eio::write_file_atomic(file, out);
 }
 
@@ -862,12 +960,14 @@ void write_outputs(const options& o, const suite& s, const suite_result& res) {
   }
   // intensities: linear in the scale for a given record
   const double T1 = fv ? fv->number("period_s") : nan_v;
-  std::map<std::size_t, std::pair<double, double>> unit;  // record -> (PGA, Sa(T1)) at scale 1 [m/s^2]
+  std::map<std::size_t, std::pair<double, double>>
+      unit;  // record -> (PGA, Sa(T1)) at scale 1 [m/s^2]
   for (const auto& p : pts) {
     if (unit.count(p.record)) continue;
     const auto& g = s.records()[p.record].g;
     const double periods[] = {T1};
-    unit[p.record] = {ld::pga(g), std::isfinite(T1) ? edem::response_spectrum(g, periods, 0.05)[0].PSA : nan_v};
+    unit[p.record] = {ld::pga(g),
+                      std::isfinite(T1) ? edem::response_spectrum(g, periods, 0.05)[0].PSA : nan_v};
   }
   for (auto& p : pts) {
     p.pga = p.scale * unit[p.record].first / g0;
@@ -889,16 +989,19 @@ void write_outputs(const options& o, const suite& s, const suite_result& res) {
   write_fragility(o.out / "fragility.json", o, fv, fits, done, res.defs.size(), run_time);
   write_figure(o.out / "ida.svg", pts, s, fits[0], fits[sa ? 2 : 1], sa, 1.0 / o.collapse_inv);
 
-  std::printf("wall_ida: %zu of %zu cases finished%s", done, res.defs.size(), done == res.defs.size() ? "" : " (partial)");
+  std::printf("wall_ida: %zu of %zu cases finished%s", done, res.defs.size(),
+              done == res.defs.size() ? "" : " (partial)");
   if (fv) std::printf("; T1 = %.4f s", T1);
   std::printf("\n");
   for (std::size_t k = 0; k < (sa ? 2U : 1U); ++k) {
     const auto& f = fits[k];
     if (f.fit)
-      std::printf("  fragility %s: median %.4g, dispersion %.4g (%zu records, %zu collapsed; ML, interval-censored "
-                  "capacities)%s\n",
-                  f.im.c_str(), f.fit->median, f.fit->dispersion, f.records, f.collapsed,
-                  f.fit->dispersion_at_bound ? " [dispersion at its lower bound]" : "");
+      std::printf(
+          "  fragility %s: median %.4g, dispersion %.4g (%zu records, %zu collapsed; ML, "
+          "interval-censored "
+          "capacities)%s\n",
+          f.im.c_str(), f.fit->median, f.fit->dispersion, f.records, f.collapsed,
+          f.fit->dispersion_at_bound ? " [dispersion at its lower bound]" : "");
     else
       std::printf("  fragility %s: no fit (%s)\n", f.im.c_str(), f.why_not.c_str());
   }
@@ -912,17 +1015,21 @@ int run(int argc, char** argv, const executor& ex) {
   const suite s(o, make_records(o));
   if (!o.list && ex.rank == 0) {
     eio::ensure_directory(o.out);
-    std::fprintf(stderr, "wall_ida: %zu records, %s, %s; %s\n", s.records().size(),
-                 o.hunt ? "hunt-and-fill" : (std::to_string(o.pga_grid.size()) + " target PGAs").c_str(),
-                 o.collect ? "collecting the case files" : ex.size > 1 ? (std::to_string(ex.size) + " MPI ranks").c_str()
-                                                         : (std::to_string(o.threads) + " threads").c_str(),
-                 o.range ? ("cases " + std::to_string(o.first) + ":" + std::to_string(o.last)).c_str() : "all cases");
+    std::fprintf(
+        stderr, "wall_ida: %zu records, %s, %s; %s\n", s.records().size(),
+        o.hunt ? "hunt-and-fill" : (std::to_string(o.pga_grid.size()) + " target PGAs").c_str(),
+        o.collect     ? "collecting the case files"
+        : ex.size > 1 ? (std::to_string(ex.size) + " MPI ranks").c_str()
+                      : (std::to_string(o.threads) + " threads").c_str(),
+        o.range ? ("cases " + std::to_string(o.first) + ":" + std::to_string(o.last)).c_str()
+                : "all cases");
   }
   const auto t0 = std::chrono::steady_clock::now();
   const suite_result res = run_suite(o, s, ex);
   if (o.list || ex.rank != 0) return res.failed > 0 ? 4 : 0;
   write_outputs(o, s, res);
-  const double wall_clock = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall_clock =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("  %.1f s wall-clock%s\n", wall_clock, res.failed ? "" : "");
   if (res.failed > 0) {
     std::fprintf(stderr, "wall_ida: %zu case(s) failed:\n", res.failed);
@@ -940,11 +1047,14 @@ int main(int argc, char** argv) {
 #if EDEM_EXAMPLE_WITH_MPI
   edem::ensemble::mpi::session mpi(argc, argv);
   executor ex{.rank = mpi.rank(), .size = mpi.size(), .mpi = true};
-  const int rc = edem_examples::guarded_main("wall_ida", argc, argv, [&](int c, char** v) { return run(c, v, ex); });
-  if ((rc == 1 || rc == 2) && mpi.size() > 1) mpi.abort(rc);  // a rank that stopped must not leave others waiting
+  const int rc = edem_examples::guarded_main("wall_ida", argc, argv,
+                                             [&](int c, char** v) { return run(c, v, ex); });
+  if ((rc == 1 || rc == 2) && mpi.size() > 1)
+    mpi.abort(rc);  // a rank that stopped must not leave others waiting
   return rc;
 #else
   const executor ex;
-  return edem_examples::guarded_main("wall_ida", argc, argv, [&](int c, char** v) { return run(c, v, ex); });
+  return edem_examples::guarded_main("wall_ida", argc, argv,
+                                     [&](int c, char** v) { return run(c, v, ex); });
 #endif
 }

@@ -31,11 +31,16 @@ double raw_double(const std::uint8_t* p) {
 
 void check_result(const edem::characteristic_values& c) {
   using edem_fuzz::check_finite;
-  for (const double v : {c.Pmax, c.d_Pmax, c.gamma_Pmax, c.d_01, c.d_04, c.d_09, c.slope_I,
-                         c.slope_II, c.intercept_III, c.d_tangent, c.d_I_III, c.Py, c.dy,
-                         c.gamma_y, c.K, c.du, c.gamma_u, c.area, c.Pu, c.dv, c.gamma_v, c.mu,
-                         c.Ds, c.P_specific, c.P0_yield, c.P0_ductility, c.P0_max_load,
-                         c.P0_specific, c.P0, c.wall_ratio})
+  for (const double v : {c.Pmax,        c.d_Pmax,       c.gamma_Pmax,
+                         c.d_01,        c.d_04,         c.d_09,
+                         c.slope_I,     c.slope_II,     c.intercept_III,
+                         c.d_tangent,   c.d_I_III,      c.Py,
+                         c.dy,          c.gamma_y,      c.K,
+                         c.du,          c.gamma_u,      c.area,
+                         c.Pu,          c.dv,           c.gamma_v,
+                         c.mu,          c.Ds,           c.P_specific,
+                         c.P0_yield,    c.P0_ductility, c.P0_max_load,
+                         c.P0_specific, c.P0,           c.wall_ratio})
     check_finite(v, "non-finite characteristic value");
   if (c.P_1_150) check_finite(*c.P_1_150, "non-finite P_1_150");
   if (c.P_1_120) check_finite(*c.P_1_120, "non-finite P_1_120");
@@ -56,8 +61,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   o.height = 2.5;
   o.length = 0.9;
   std::size_t pos = 0;
-  double* fields[] = {&o.height, &o.length, &o.alpha, &o.ultimate_angle, &o.specific_angle,
-                      &o.base_shear_per_length};
+  double* fields[] = {&o.height,         &o.length,         &o.alpha,
+                      &o.ultimate_angle, &o.specific_angle, &o.base_shear_per_length};
   for (double* f : fields) {
     if (size - pos < 8) break;
     *f = raw_double(data + pos);

@@ -30,7 +30,8 @@ edem::specimens::shear_wall_params small_wall() {
 }
 
 void put_u64(std::string& s, std::size_t at, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) s[at + static_cast<std::size_t>(i)] = static_cast<char>((v >> (8 * i)) & 0xFFu);
+  for (int i = 0; i < 8; ++i)
+    s[at + static_cast<std::size_t>(i)] = static_cast<char>((v >> (8 * i)) & 0xFFu);
 }
 
 }  // namespace
@@ -42,7 +43,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   auto& m = wall.model();
   std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
   if ((data[0] & 1u) && bytes.size() >= edem::io::checkpoint_header_size) {
-    const std::string_view payload = std::string_view(bytes).substr(edem::io::checkpoint_header_size);
+    const std::string_view payload =
+        std::string_view(bytes).substr(edem::io::checkpoint_header_size);
     put_u64(bytes, 40, payload.size());
     put_u64(bytes, 48, edem::io::ckpt_detail::fnv1a64_of(payload));
   }

@@ -39,7 +39,7 @@ inline std::filesystem::path input_file(std::string_view data, const char* suffi
   static const std::filesystem::path dir = [] {
     std::error_code ec;
     return std::filesystem::is_directory("/dev/shm", ec) ? std::filesystem::path("/dev/shm")
-                                                        : std::filesystem::temp_directory_path();
+                                                         : std::filesystem::temp_directory_path();
   }();
   const auto path = dir / ("edem_fuzz_" + std::to_string(::getpid()) + suffix);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

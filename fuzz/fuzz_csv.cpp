@@ -14,7 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto t = edem::io::read_csv_numeric(path);
     edem_fuzz::check(!t.header.empty(), "empty header accepted");
     for (const auto& h : t.header) edem_fuzz::check(!h.empty(), "empty column name accepted");
-    for (const auto& r : t.rows) edem_fuzz::check(r.size() == t.header.size(), "ragged row accepted");
+    for (const auto& r : t.rows)
+      edem_fuzz::check(r.size() == t.header.size(), "ragged row accepted");
     if (!t.rows.empty()) (void)t.column(t.header.front());
   } catch (const std::runtime_error&) {
     // a clear error is a valid outcome

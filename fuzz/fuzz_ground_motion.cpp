@@ -19,7 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto comp = static_cast<edem::io::jma_component>((data[0] >> 2) % 3);
   std::optional<edem::loading::accel_unit> unit;
   if (f == record_format::plain) unit = edem::loading::accel_unit::gal;
-  const auto path = edem_fuzz::input_file({reinterpret_cast<const char*>(data) + 1, size - 1}, ".rec");
+  const auto path =
+      edem_fuzz::input_file({reinterpret_cast<const char*>(data) + 1, size - 1}, ".rec");
   try {
     const auto g = edem::io::read_ground_motion(path, f, unit, comp);
     edem_fuzz::check(g.time.size() == g.accel.size(), "time and accel sizes differ");

@@ -21,8 +21,8 @@
 /// update the history in `state` (hysteresis, fracture) and returns the force and whether
 /// the spring has broken in this call. The kernel (either assembly) also calls it, on a copy
 /// of the history, for springs already broken and drops the result (a loop without
-/// branches vectorises), so it must not throw and must return for any d, including NaN. `initial_stiffness` sets damping
-/// coefficients; `max_stiffness` bounds the stable time step.
+/// branches vectorises), so it must not throw and must return for any d, including NaN.
+/// `initial_stiffness` sets damping coefficients; `max_stiffness` bounds the stable time step.
 ///
 /// **Kinematics** turn node positions into the deformation d and its gradient dd/dx_node;
 /// the force on node n is then -P dd/dx_n for every kinematics, so that the force is the
@@ -51,55 +51,60 @@ struct law_response {
 };
 
 template <class L, class S>
-concept Law = requires { typename L::template params<S>; typename L::template state<S>; } &&
-              requires(const typename L::template params<S>& p,
-                       typename L::template state<S>& st, S d) {
-                { L::can_break } -> std::convertible_to<bool>;
-                L::validate(p);
-                { L::initial_stiffness(p) } -> std::convertible_to<S>;
-                { L::max_stiffness(p) } -> std::convertible_to<S>;
-                { L::evaluate(p, st, d) } -> std::same_as<law_response<S>>;
-              };
+concept Law = requires {
+  typename L::template params<S>;
+  typename L::template state<S>;
+}
+&&requires(const typename L::template params<S>& p, typename L::template state<S>& st, S d) {
+  { L::can_break } -> std::convertible_to<bool>;
+  L::validate(p);
+  { L::initial_stiffness(p) } -> std::convertible_to<S>;
+  { L::max_stiffness(p) } -> std::convertible_to<S>;
+  { L::evaluate(p, st, d) } -> std::same_as<law_response<S>>;
+};
 
 /// A law that also states its stored energy for a monotonic path from the virgin state
 /// (used by the conformance tests: force = dE/dd inside each branch).
 template <class L, class S>
-concept LawWithEnergy =
-    Law<L, S> && requires(const typename L::template params<S>& p,
-                          const typename L::template state<S>& st, S d) {
-      { L::energy(p, st, d) } -> std::convertible_to<S>;
-    };
+concept LawWithEnergy = Law<L, S> && requires(const typename L::template params<S>& p,
+                                              const typename L::template state<S>& st, S d) {
+  { L::energy(p, st, d) } -> std::convertible_to<S>;
+};
 
 /// Result of measuring one spring: deformation and its gradient with respect to the
 /// position of each node.
 template <class S, int D, int Arity>
 struct measurement {
-  S deformation;                           ///< m (axial, slip) or rad (angular)
-  std::array<vec<S, D>, Arity> gradient;   ///< dd/dx_node: 1 (axial, slip) or 1/m (angular)
+  S deformation;                          ///< m (axial, slip) or rad (angular)
+  std::array<vec<S, D>, Arity> gradient;  ///< dd/dx_node: 1 (axial, slip) or 1/m (angular)
 };
 
 template <class K, class S, int D>
-concept Kinematics =
-    requires { typename K::template reference<S, D>; { K::arity } -> std::convertible_to<int>; } &&
-    requires(const typename K::template reference<S, D>& ref,
-             const std::array<vec<S, D>, static_cast<std::size_t>(K::arity)>& x) {
-      { K::template reference_from<S, D>(x) } -> std::same_as<typename K::template reference<S, D>>;
-      K::template validate<S, D>(ref);
-      { K::template measure<S, D>(ref, x) } -> std::same_as<measurement<S, D, K::arity>>;
-      { K::template stiffness_matrix<S, D>(ref, x, S(1)) };
-    };
+concept Kinematics = requires {
+  typename K::template reference<S, D>;
+  { K::arity } -> std::convertible_to<int>;
+}
+&&requires(const typename K::template reference<S, D>& ref,
+           const std::array<vec<S, D>, static_cast<std::size_t>(K::arity)>& x) {
+  { K::template reference_from<S, D>(x) } -> std::same_as<typename K::template reference<S, D>>;
+  K::template validate<S, D>(ref);
+  { K::template measure<S, D>(ref, x) } -> std::same_as<measurement<S, D, K::arity>>;
+  {K::template stiffness_matrix<S, D>(ref, x, S(1))};
+};
 
 template <class P, class S>
-concept Damping =
-    requires { typename P::template params<S>; } &&
-    requires(const typename P::template params<S>& p, S x) {
-      { P::per_particle } -> std::convertible_to<bool>;
-      { P::per_spring } -> std::convertible_to<bool>;
-      P::validate(p);
-    } &&
-    (!P::per_particle || requires(const typename P::template params<S>& p, S x) {
-      { P::particle_coefficient(p, x, x) } -> std::convertible_to<S>;
-    }) &&
+concept Damping = requires {
+  typename P::template params<S>;
+}
+&&requires(const typename P::template params<S>& p, S x) {
+  { P::per_particle } -> std::convertible_to<bool>;
+  { P::per_spring } -> std::convertible_to<bool>;
+  P::validate(p);
+}
+&&(!P::per_particle ||
+   requires(const typename P::template params<S>& p, S x) {
+     { P::particle_coefficient(p, x, x) } -> std::convertible_to<S>;
+   }) &&
     (!P::per_spring || requires(const typename P::template params<S>& p, S x) {
       { P::spring_coefficient(p, x, x) } -> std::convertible_to<S>;
     });
@@ -115,35 +120,40 @@ constexpr bool integrator_has_before_forces() {
 }  // namespace detail
 
 template <class I, class S, int D>
-concept Integrator =
-    requires { { I::forces_at_end } -> std::convertible_to<bool>; } &&
-    requires(particle_set<S, D>& p, S dt, std::size_t b, std::size_t e) {
-      I::template after_forces<true>(p, dt, b, e);
-      I::template after_forces<false>(p, dt, b, e);
-    } &&
-    (!detail::integrator_has_before_forces<I>() ||
-     requires(particle_set<S, D>& p, S dt, std::size_t b, std::size_t e) {
-       I::template before_forces<true>(p, dt, b, e);
-       I::template before_forces<false>(p, dt, b, e);
-     });
+concept Integrator = requires {
+  { I::forces_at_end } -> std::convertible_to<bool>;
+}
+&&requires(particle_set<S, D>& p, S dt, std::size_t b, std::size_t e) {
+  I::template after_forces<true>(p, dt, b, e);
+  I::template after_forces<false>(p, dt, b, e);
+}
+&&(!detail::integrator_has_before_forces<I>() ||
+   requires(particle_set<S, D> & p, S dt, std::size_t b, std::size_t e) {
+     I::template before_forces<true>(p, dt, b, e);
+     I::template before_forces<false>(p, dt, b, e);
+   });
 
 /// An envelope: params, validation, and its two sides as backbones (magnitudes).
 template <class E, class S>
-concept Envelope = requires { typename E::template params<S>; { E::can_break } -> std::convertible_to<bool>; } &&
-                   requires(const typename E::template params<S>& p) {
-                     E::validate(p);
-                     E::positive(p);
-                     E::negative(p);
-                   };
+concept Envelope = requires {
+  typename E::template params<S>;
+  { E::can_break } -> std::convertible_to<bool>;
+}
+&&requires(const typename E::template params<S>& p) {
+  E::validate(p);
+  E::positive(p);
+  E::negative(p);
+};
 
 /// A hysteresis rule on the sides of envelope Env: history, validation, the force.
 template <class R, class Env, class S>
-concept HysteresisRule =
-    Envelope<Env, S> && requires { typename R::template state<S>; { R::elastic } -> std::convertible_to<bool>; } &&
-    requires(const typename Env::template params<S>& p, typename R::template state<S>& st, S d) {
-      R::validate(Env::positive(p), Env::negative(p));
-      { R::force(Env::positive(p), Env::negative(p), st, d) } -> std::convertible_to<S>;
-    };
+concept HysteresisRule = Envelope<Env, S> && requires {
+  typename R::template state<S>;
+  { R::elastic } -> std::convertible_to<bool>;
+} && requires(const typename Env::template params<S>& p, typename R::template state<S>& st, S d) {
+  R::validate(Env::positive(p), Env::negative(p));
+  { R::force(Env::positive(p), Env::negative(p), st, d) } -> std::convertible_to<S>;
+};
 
 /// A spring type is the pair kinematics x law.
 template <class Kin, class Lw>
@@ -156,14 +166,20 @@ namespace detail {
 /// Static checks with one readable message per missing piece, instead of a concept dump.
 template <class L, class S>
 constexpr bool check_law() {
-  static_assert(requires { typename L::template params<S>; },
-                "edem law: missing nested `template <class S> struct params`");
-  static_assert(requires { typename L::template state<S>; },
-                "edem law: missing nested `template <class S> struct state` (may be empty)");
-  static_assert(requires { { L::can_break } -> std::convertible_to<bool>; },
-                "edem law: missing `static constexpr bool can_break`");
-  static_assert(requires(const typename L::template params<S>& p) { L::validate(p); },
-                "edem law: missing `static void validate(const params<S>&)`");
+  static_assert(
+      requires { typename L::template params<S>; },
+      "edem law: missing nested `template <class S> struct params`");
+  static_assert(
+      requires { typename L::template state<S>; },
+      "edem law: missing nested `template <class S> struct state` (may be empty)");
+  static_assert(
+      requires {
+        { L::can_break } -> std::convertible_to<bool>;
+      },
+      "edem law: missing `static constexpr bool can_break`");
+  static_assert(
+      requires(const typename L::template params<S>& p) { L::validate(p); },
+      "edem law: missing `static void validate(const params<S>&)`");
   static_assert(
       requires(const typename L::template params<S>& p) {
         { L::initial_stiffness(p) } -> std::convertible_to<S>;
@@ -180,14 +196,18 @@ constexpr bool check_law() {
 
 template <class P, class S>
 constexpr bool check_damping() {
-  static_assert(requires { typename P::template params<S>; },
-                "edem damping policy: missing nested `template <class S> struct params`");
-  static_assert(requires {
-    { P::per_particle } -> std::convertible_to<bool>;
-    { P::per_spring } -> std::convertible_to<bool>;
-  }, "edem damping policy: missing `static constexpr bool per_particle` or `per_spring`");
-  static_assert(requires(const typename P::template params<S>& p) { P::validate(p); },
-                "edem damping policy: missing `static void validate(const params<S>&)`");
+  static_assert(
+      requires { typename P::template params<S>; },
+      "edem damping policy: missing nested `template <class S> struct params`");
+  static_assert(
+      requires {
+        { P::per_particle } -> std::convertible_to<bool>;
+        { P::per_spring } -> std::convertible_to<bool>;
+      },
+      "edem damping policy: missing `static constexpr bool per_particle` or `per_spring`");
+  static_assert(
+      requires(const typename P::template params<S>& p) { P::validate(p); },
+      "edem damping policy: missing `static void validate(const params<S>&)`");
   if constexpr (requires { requires P::per_particle; })
     static_assert(
         requires(const typename P::template params<S>& p, S x) {
@@ -207,10 +227,13 @@ constexpr bool check_damping() {
 
 template <class I, class S, int D>
 constexpr bool check_integrator() {
-  static_assert(requires { { I::forces_at_end } -> std::convertible_to<bool>; },
-                "edem integrator: missing `static constexpr bool forces_at_end`");
   static_assert(
-      requires(particle_set<S, D>& p, S dt, std::size_t b, std::size_t e) {
+      requires {
+        { I::forces_at_end } -> std::convertible_to<bool>;
+      },
+      "edem integrator: missing `static constexpr bool forces_at_end`");
+  static_assert(
+      requires(particle_set<S, D> & p, S dt, std::size_t b, std::size_t e) {
         I::template after_forces<true>(p, dt, b, e);
         I::template after_forces<false>(p, dt, b, e);
       },
@@ -218,7 +241,7 @@ constexpr bool check_integrator() {
       "after_forces(particle_set<S, D>&, S dt, std::size_t begin, std::size_t end)`");
   if constexpr (integrator_has_before_forces<I>())
     static_assert(
-        requires(particle_set<S, D>& p, S dt, std::size_t b, std::size_t e) {
+        requires(particle_set<S, D> & p, S dt, std::size_t b, std::size_t e) {
           I::template before_forces<true>(p, dt, b, e);
           I::template before_forces<false>(p, dt, b, e);
         },
@@ -230,12 +253,17 @@ constexpr bool check_integrator() {
 
 template <class E, class S>
 constexpr bool check_envelope() {
-  static_assert(requires { typename E::template params<S>; },
-                "edem envelope: missing nested `template <class S> struct params`");
-  static_assert(requires { { E::can_break } -> std::convertible_to<bool>; },
-                "edem envelope: missing `static constexpr bool can_break`");
-  static_assert(requires(const typename E::template params<S>& p) { E::validate(p); },
-                "edem envelope: missing `static void validate(const params<S>&)`");
+  static_assert(
+      requires { typename E::template params<S>; },
+      "edem envelope: missing nested `template <class S> struct params`");
+  static_assert(
+      requires {
+        { E::can_break } -> std::convertible_to<bool>;
+      },
+      "edem envelope: missing `static constexpr bool can_break`");
+  static_assert(
+      requires(const typename E::template params<S>& p) { E::validate(p); },
+      "edem envelope: missing `static void validate(const params<S>&)`");
   static_assert(
       requires(const typename E::template params<S>& p) {
         E::positive(p);
@@ -249,11 +277,15 @@ constexpr bool check_envelope() {
 template <class R, class Env, class S>
 constexpr bool check_rule() {
   static_assert(check_envelope<Env, S>());
-  static_assert(requires { typename R::template state<S>; },
-                "edem hysteresis rule: missing nested `template <class S> struct state` (may "
-                "be empty)");
-  static_assert(requires { { R::elastic } -> std::convertible_to<bool>; },
-                "edem hysteresis rule: missing `static constexpr bool elastic`");
+  static_assert(
+      requires { typename R::template state<S>; },
+      "edem hysteresis rule: missing nested `template <class S> struct state` (may "
+      "be empty)");
+  static_assert(
+      requires {
+        { R::elastic } -> std::convertible_to<bool>;
+      },
+      "edem hysteresis rule: missing `static constexpr bool elastic`");
   static_assert(
       requires(const typename Env::template params<S>& p) {
         R::validate(Env::positive(p), Env::negative(p));
@@ -261,8 +293,7 @@ constexpr bool check_rule() {
       "edem hysteresis rule: missing `static void validate(const Pos& positive, const Neg& "
       "negative)`");
   static_assert(
-      requires(const typename Env::template params<S>& p, typename R::template state<S>& st,
-               S d) {
+      requires(const typename Env::template params<S>& p, typename R::template state<S>& st, S d) {
         { R::force(Env::positive(p), Env::negative(p), st, d) } -> std::convertible_to<S>;
       },
       "edem hysteresis rule: missing `static S force(const Pos& positive, const Neg& "
@@ -272,10 +303,14 @@ constexpr bool check_rule() {
 
 template <class K, class S, int D>
 constexpr bool check_kinematics() {
-  static_assert(requires { { K::arity } -> std::convertible_to<int>; },
-                "edem kinematics: missing `static constexpr int arity`");
-  static_assert(requires { typename K::template reference<S, D>; },
-                "edem kinematics: missing nested `template <class S, int D> struct reference`");
+  static_assert(
+      requires {
+        { K::arity } -> std::convertible_to<int>;
+      },
+      "edem kinematics: missing `static constexpr int arity`");
+  static_assert(
+      requires { typename K::template reference<S, D>; },
+      "edem kinematics: missing nested `template <class S, int D> struct reference`");
   return Kinematics<K, S, D>;
 }
 }  // namespace detail

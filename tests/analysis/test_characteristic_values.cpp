@@ -47,12 +47,16 @@ struct polyline_input {
 
 /// Every finite double of a result, for "nothing is NaN" checks and for comparisons.
 std::vector<double> all_fields(const edem::characteristic_values& r) {
-  return {r.Pmax,       r.d_Pmax,       r.gamma_Pmax,   r.d_01,          r.d_04,
-          r.d_09,       r.slope_I,      r.slope_II,     r.intercept_III, r.d_tangent,
-          r.d_I_III,    r.Py,           r.dy,           r.gamma_y,       r.K,
-          r.du,         r.gamma_u,      r.area,         r.Pu,            r.dv,
-          r.gamma_v,    r.mu,           r.Ds,           r.P_specific,    r.P0_yield,
-          r.P0_ductility, r.P0_max_load, r.P0_specific, r.P0,            r.wall_ratio};
+  return {r.Pmax,        r.d_Pmax,       r.gamma_Pmax,
+          r.d_01,        r.d_04,         r.d_09,
+          r.slope_I,     r.slope_II,     r.intercept_III,
+          r.d_tangent,   r.d_I_III,      r.Py,
+          r.dy,          r.gamma_y,      r.K,
+          r.du,          r.gamma_u,      r.area,
+          r.Pu,          r.dv,           r.gamma_v,
+          r.mu,          r.Ds,           r.P_specific,
+          r.P0_yield,    r.P0_ductility, r.P0_max_load,
+          r.P0_specific, r.P0,           r.wall_ratio};
 }
 
 /// Closed-form equal-area bilinear for hand derivations: S = Pu du - Pu^2 / (2 K).
@@ -71,16 +75,16 @@ bilinear_expect equal_area(double S, double K, double du) {
 TEST_CASE("characteristic values: bilinear curve with a linear drop (closed form)") {
   // Curve: O=(0,0) -> knee (dy0, Py0) with slope k0 -> peak (dp, Pm) with slope k1 < k0
   //        -> linear drop with slope -k2 to (de, Pe).
-  const double k0 = 1.0e6;                        // N/m
-  const double dy0 = 0.010;                       // m
-  const double Py0 = k0 * dy0;                    // N   = 10 000
-  const double k1 = 1.0e5;                        // N/m
-  const double dp = 0.070;                        // m
-  const double Pm = Py0 + k1 * (dp - dy0);        // N   = 16 000
-  const double k2 = 5.0e4;                        // N/m
-  const double de = 0.150;                        // m
-  const double Pe = Pm - k2 * (de - dp);          // N   = 12 000
-  const double H = 2.4, L = 0.91;                 // m
+  const double k0 = 1.0e6;                  // N/m
+  const double dy0 = 0.010;                 // m
+  const double Py0 = k0 * dy0;              // N   = 10 000
+  const double k1 = 1.0e5;                  // N/m
+  const double dp = 0.070;                  // m
+  const double Pm = Py0 + k1 * (dp - dy0);  // N   = 16 000
+  const double k2 = 5.0e4;                  // N/m
+  const double de = 0.150;                  // m
+  const double Pe = Pm - k2 * (de - dp);    // N   = 12 000
+  const double H = 2.4, L = 0.91;           // m
   const std::vector<double> d{0.0, dy0, dp, de};
   const std::vector<double> p{0.0, Py0, Pm, Pe};
   const auto r = edem::evaluate_wall(d, p, {.height = H, .length = L});
@@ -117,7 +121,8 @@ TEST_CASE("characteristic values: bilinear curve with a linear drop (closed form
   CHECK(r.du_from == edem::ultimate_criterion::load_drop);
   CHECK_FALSE(r.cut_at_ultimate_angle);
   // S = triangle + trapezoid + trapezoid = 50 + 780 + 921.6 = 1751.6 J.
-  const double S = 0.5 * Py0 * dy0 + 0.5 * (Py0 + Pm) * (dp - dy0) + 0.5 * (Pm + 0.8 * Pm) * (du - dp);
+  const double S =
+      0.5 * Py0 * dy0 + 0.5 * (Py0 + Pm) * (dp - dy0) + 0.5 * (Pm + 0.8 * Pm) * (du - dp);
   CHECK(S == rel(1751.6, 1e-12));  // the hand arithmetic of the line above
   CHECK(r.area == rel(S));
   const auto b = equal_area(S, k0, du);  // Pu ~ 13 780 N, mu ~ 9.72, Ds ~ 0.233
@@ -171,11 +176,11 @@ TEST_CASE("characteristic values: bilinear curve with a linear drop (closed form
 
 TEST_CASE("characteristic values: trilinear curve, line I not a segment of the curve") {
   // O -> A=(a,Pa) slope kA -> B=(b,Pb) slope kB -> peak (p,Pm) slope kC -> drop slope -kD.
-  const double kA = 2.0e6, a = 0.002, Pa = kA * a;   // N/m, m, N = 4 000
-  const double kB = 5.0e5, b = 0.012, Pb = Pa + kB * (b - a);  // N = 9 000
+  const double kA = 2.0e6, a = 0.002, Pa = kA * a;               // N/m, m, N = 4 000
+  const double kB = 5.0e5, b = 0.012, Pb = Pa + kB * (b - a);    // N = 9 000
   const double kC = 1.0e5, pk = 0.060, Pm = Pb + kC * (pk - b);  // N = 13 800
   const double kD = 3.0e5, e = 0.080, Pe = Pm - kD * (e - pk);   // N = 7 800
-  const double H = 2.5, L = 1.82;                                 // m
+  const double H = 2.5, L = 1.82;                                // m
   const std::vector<double> d{0.0, a, b, pk, e};
   const std::vector<double> p{0.0, Pa, Pb, Pm, Pe};
   const auto r = edem::evaluate_wall(d, p, {.height = H, .length = L});
@@ -337,8 +342,8 @@ TEST_CASE("characteristic values: a curve that never falls to 0.8 Pmax") {
     CHECK(r.du == rel(end));
     CHECK(r.du_from == edem::ultimate_criterion::end_of_curve);
     CHECK_FALSE(r.cut_at_ultimate_angle);
-    const double S = 0.5 * Py0 * dy0 + 0.5 * (Py0 + Pm) * (dp - dy0) +
-                     0.5 * (Pm + decline(end)) * (end - dp);
+    const double S =
+        0.5 * Py0 * dy0 + 0.5 * (Py0 + Pm) * (dp - dy0) + 0.5 * (Pm + decline(end)) * (end - dp);
     CHECK(r.area == rel(S, 1e-12));
   }
   SUBCASE("a peak beyond 1/15 rad: Pmax is taken on the curve cut at the limit") {
@@ -580,8 +585,8 @@ TEST_CASE("monotonic envelope of a hand-made cyclic curve") {
 
   // Errors name the culprit.
   const std::vector<double> shorter{0, 1};
-  const auto m = message_of<std::invalid_argument>(
-      [&] { (void)edem::monotonic_envelope(d, shorter); });
+  const auto m =
+      message_of<std::invalid_argument>([&] { (void)edem::monotonic_envelope(d, shorter); });
   CHECK(mentions(m, "19 samples but load has 2"));
   auto pn = p;
   pn[4] = std::numeric_limits<double>::quiet_NaN();
@@ -595,8 +600,8 @@ TEST_CASE("monotonic envelope of a hand-made cyclic curve") {
     // then the evaluation of the cyclic record's envelope equals that of the hand envelope.
     std::vector<double> dm(d.size()), pn2(p.size());
     for (std::size_t i = 0; i < d.size(); ++i) {
-      dm[i] = d[i] * 0.01;   // m
-      pn2[i] = p[i] * 1e3;   // N
+      dm[i] = d[i] * 0.01;  // m
+      pn2[i] = p[i] * 1e3;  // N
     }
     const edem::wall_evaluation_options o{.height = 2.4, .length = 0.91};
     const auto from_record = edem::evaluate_wall(edem::monotonic_envelope(dm, pn2), o);
@@ -639,14 +644,15 @@ TEST_CASE("characteristic values: random robustness (never NaN, only the two exc
       if (!c.d.empty() && pick(3) == 0) c.d[0] = 0.0;
     } else if (kind == 1 || kind == 2) {  // plausible wall curves: rise, peak, decline, noise
       const int n = 3 + pick(60);
-      const double d0 = uniform(0.002, 0.05);     // m
-      const double Pm = uniform(1e3, 5e4);        // N
-      const double d_end = uniform(0.02, 0.4);    // m
-      const double soft = uniform(0.0, 8.0);      // decline rate after the peak
+      const double d0 = uniform(0.002, 0.05);   // m
+      const double Pm = uniform(1e3, 5e4);      // N
+      const double d_end = uniform(0.02, 0.4);  // m
+      const double soft = uniform(0.0, 8.0);    // decline rate after the peak
       double x = 0.0;
       for (int i = 0; i < n; ++i) {
-        const double y = Pm * (1.0 - std::exp(-x / d0)) * std::exp(-soft * std::max(0.0, x - 2 * d0)) +
-                         uniform(-0.02, 0.02) * Pm * (i > 0 ? 1.0 : 0.0);
+        const double y =
+            Pm * (1.0 - std::exp(-x / d0)) * std::exp(-soft * std::max(0.0, x - 2 * d0)) +
+            uniform(-0.02, 0.02) * Pm * (i > 0 ? 1.0 : 0.0);
         c.d.push_back(x);
         c.p.push_back(y);
         x += uniform(0.0, 2.0) * d_end / n;
@@ -682,7 +688,8 @@ TEST_CASE("characteristic values: random robustness (never NaN, only the two exc
         rp.push_back(sp * std::sin(12.0 * t) * std::exp(-t) + uniform(-0.05, 0.05) * sp);
       }
       try {
-        const auto env = (pick(2) == 0) ? edem::monotonic_envelope(rd, rp) : edem::negative_side(rd, rp);
+        const auto env =
+            (pick(2) == 0) ? edem::monotonic_envelope(rd, rp) : edem::negative_side(rd, rp);
         c.d = env.displacement;
         c.p = env.load;
       } catch (const std::invalid_argument&) {

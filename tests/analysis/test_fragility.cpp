@@ -24,8 +24,8 @@ struct grid_best {
 
 /// Brute force: the best of a 201 x 201 grid over (mu, beta), zoomed 8 times around the best
 /// point (each time to 4 grid spacings either side): the grid spacing ends below 1e-7.
-grid_best grid_search(const std::function<double(double, double)>& loglik, double mu_lo, double mu_hi,
-                      double beta_lo, double beta_hi) {
+grid_best grid_search(const std::function<double(double, double)>& loglik, double mu_lo,
+                      double mu_hi, double beta_lo, double beta_hi) {
   grid_best b;
   for (int zoom = 0; zoom < 8; ++zoom) {
     const double dm = (mu_hi - mu_lo) / 200, db = (beta_hi - beta_lo) / 200;
@@ -60,13 +60,14 @@ TEST_CASE("fragility: two stripes, saturated model, solved by hand") {
   CHECK_FALSE(f.dispersion_at_bound);
   CHECK(f.probability(0.5) == doctest::Approx(0.25).epsilon(1e-6));
   CHECK(f.probability(1.0) == doctest::Approx(0.75).epsilon(1e-6));
-  CHECK(f.log_likelihood == doctest::Approx(2 * (std::log(0.25) + 3 * std::log(0.75))).epsilon(1e-10));
+  CHECK(f.log_likelihood ==
+        doctest::Approx(2 * (std::log(0.25) + 3 * std::log(0.75))).epsilon(1e-10));
 }
 
 TEST_CASE("fragility: runs as Bernoulli trials, against a brute-force grid search") {
-  const std::vector<edem::collapse_trial> t{{0.2, false}, {0.3, false}, {0.4, false}, {0.5, true},
-                                            {0.6, false}, {0.7, true},  {0.8, false}, {0.9, true},
-                                            {1.0, true},  {1.2, true},  {0.45, false}, {0.65, true}};
+  const std::vector<edem::collapse_trial> t{
+      {0.2, false}, {0.3, false}, {0.4, false}, {0.5, true}, {0.6, false},  {0.7, true},
+      {0.8, false}, {0.9, true},  {1.0, true},  {1.2, true}, {0.45, false}, {0.65, true}};
   const auto loglik = [&](double mu, double beta) {
     double l = 0;
     for (const auto& r : t) {
@@ -82,7 +83,8 @@ TEST_CASE("fragility: runs as Bernoulli trials, against a brute-force grid searc
   CHECK(std::log(f.median) == doctest::Approx(best.mu).epsilon(1e-5));
   CHECK(f.dispersion == doctest::Approx(best.beta).epsilon(1e-5));
   CHECK(f.log_likelihood >= best.loglik - 1e-9);
-  CHECK(f.log_likelihood == doctest::Approx(loglik(std::log(f.median), f.dispersion)).epsilon(1e-12));
+  CHECK(f.log_likelihood ==
+        doctest::Approx(loglik(std::log(f.median), f.dispersion)).epsilon(1e-12));
 }
 
 TEST_CASE("fragility: interval-censored capacities, against a brute-force grid search") {
@@ -125,7 +127,8 @@ TEST_CASE("fragility: narrow brackets tend to the closed-form fit of exact capac
 
 TEST_CASE("fragility: capacity of a record from its runs, first collapse") {
   using T = edem::collapse_trial;
-  const auto c = edem::capacity_of(std::vector<T>{{0.2, false}, {0.6, true}, {0.4, false}, {0.8, false}, {1.0, true}});
+  const auto c = edem::capacity_of(
+      std::vector<T>{{0.2, false}, {0.6, true}, {0.4, false}, {0.8, false}, {1.0, true}});
   CHECK(c.lower == 0.4);  // 0.8 standing above the collapse at 0.6 is a resurrection: ignored
   CHECK(c.upper == 0.6);
   const auto none = edem::capacity_of(std::vector<T>{{0.2, false}, {0.5, false}});
@@ -134,34 +137,52 @@ TEST_CASE("fragility: capacity of a record from its runs, first collapse") {
   const auto first = edem::capacity_of(std::vector<T>{{0.3, true}, {0.6, true}});
   CHECK(first.lower == 0);
   CHECK(first.upper == 0.3);
-  edem_test::expect_error<std::invalid_argument>([] { (void)edem::capacity_of(std::vector<T>{{0.0, true}}); },
-                                                 {"intensity"});
+  edem_test::expect_error<std::invalid_argument>(
+      [] {
+        (void)edem::capacity_of(std::vector<T>{{0.0, true}});
+      },
+      {"intensity"});
 }
 
 TEST_CASE("fragility: data that determine no curve are refused; separated data hit the bound") {
   using T = edem::collapse_trial;
   edem_test::expect_error<std::domain_error>(
-      [] { (void)edem::fit_trials(std::vector<T>{{0.5, false}, {1.0, false}}); }, {"no run collapsed"});
+      [] {
+        (void)edem::fit_trials(std::vector<T>{{0.5, false}, {1.0, false}});
+      },
+      {"no run collapsed"});
   edem_test::expect_error<std::domain_error>(
-      [] { (void)edem::fit_trials(std::vector<T>{{0.5, true}, {1.0, true}}); }, {"every run collapsed"});
+      [] {
+        (void)edem::fit_trials(std::vector<T>{{0.5, true}, {1.0, true}});
+      },
+      {"every run collapsed"});
   const double inf = std::numeric_limits<double>::infinity();
   edem_test::expect_error<std::domain_error>(
-      [&] { (void)edem::fit_capacities(std::vector<edem::capacity_interval>{{0.5, inf}, {0.7, inf}}); },
+      [&] {
+        (void)edem::fit_capacities(std::vector<edem::capacity_interval>{{0.5, inf}, {0.7, inf}});
+      },
       {"no record collapsed"});
   edem_test::expect_error<std::domain_error>(
-      [] { (void)edem::fit_capacities(std::vector<edem::capacity_interval>{{0, 0.5}, {0, 0.7}}); },
+      [] {
+        (void)edem::fit_capacities(std::vector<edem::capacity_interval>{{0, 0.5}, {0, 0.7}});
+      },
       {"lowest intensity"});
   edem_test::expect_error<std::invalid_argument>(
-      [] { (void)edem::fit_capacities(std::vector<edem::capacity_interval>{{0.5, 0.5}}); }, {"upper"});
+      [] {
+        (void)edem::fit_capacities(std::vector<edem::capacity_interval>{{0.5, 0.5}});
+      },
+      {"upper"});
 
   // every non-collapse below every collapse: no finite dispersion is best
-  const auto sep = edem::fit_trials(std::vector<T>{{0.2, false}, {0.4, false}, {0.6, true}, {0.9, true}});
+  const auto sep =
+      edem::fit_trials(std::vector<T>{{0.2, false}, {0.4, false}, {0.6, true}, {0.9, true}});
   CHECK(sep.dispersion_at_bound);
   CHECK(sep.dispersion == doctest::Approx(1e-3));
   CHECK(sep.median > 0.4);
   CHECK(sep.median < 0.6);
   // brackets sharing a point: the same
-  const auto shared = edem::fit_capacities(std::vector<edem::capacity_interval>{{0.6, 1.2}, {1.0, 2.4}});
+  const auto shared =
+      edem::fit_capacities(std::vector<edem::capacity_interval>{{0.6, 1.2}, {1.0, 2.4}});
   CHECK(shared.dispersion_at_bound);
   CHECK(shared.median > 1.0);
   CHECK(shared.median <= 1.2);

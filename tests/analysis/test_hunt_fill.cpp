@@ -17,7 +17,8 @@ namespace {
 /// Runs hunt-and-fill against a structure that collapses at and above `capacity`.
 std::vector<edem::hunt_fill_run> run_all(double capacity, const edem::hunt_fill_options& o) {
   std::vector<edem::hunt_fill_run> runs;
-  while (const auto next = edem::hunt_fill_next(runs, o)) runs.push_back({*next, *next >= capacity});
+  while (const auto next = edem::hunt_fill_next(runs, o))
+    runs.push_back({*next, *next >= capacity});
   return runs;
 }
 
@@ -38,7 +39,8 @@ TEST_CASE("hunt-and-fill: the levels of a record collapsing from 1.234 on, by ha
   // standing levels 0.25 0.5 0.875 1.125 1.1875 above the first: 0.5-0.875 -> 0.6875, then
   // the first of the 0.25 gaps (0.25-0.5) -> 0.375, then 0.875-1.125 -> 1.0, then gaps of
   // 0.1875 (> 0.1 * 1.25): 0.5-0.6875 -> 0.59375, 0.6875-0.875 -> 0.78125: 12 runs, the budget.
-  const std::vector<double> expected{0.25, 0.5, 0.875, 1.375, 1.125, 1.25, 1.1875, 0.6875, 0.375, 1.0, 0.59375, 0.78125};
+  const std::vector<double> expected{0.25,   0.5,    0.875, 1.375, 1.125,   1.25,
+                                     1.1875, 0.6875, 0.375, 1.0,   0.59375, 0.78125};
   REQUIRE(runs.size() == expected.size());
   for (std::size_t k = 0; k < runs.size(); ++k) {
     CAPTURE(k);
@@ -56,8 +58,10 @@ TEST_CASE("hunt-and-fill: the bracket holds the capacity and is as narrow as ask
     CHECK(runs.size() <= 30);
     double lo = 0, hi = std::numeric_limits<double>::infinity();
     for (const auto& r : runs) {
-      if (r.collapsed) hi = std::min(hi, r.level);
-      else lo = std::max(lo, r.level);
+      if (r.collapsed)
+        hi = std::min(hi, r.level);
+      else
+        lo = std::max(lo, r.level);
     }
     REQUIRE(hi < std::numeric_limits<double>::infinity());
     CHECK(lo < cap);
@@ -73,7 +77,8 @@ TEST_CASE("hunt-and-fill: a record that never collapses uses the budget hunting"
   REQUIRE(runs.size() == 5);
   // 0.2, 0.4, 0.7, 1.1, 1.6 (steps 0.2, 0.3, 0.4, 0.5)
   const double expected[] = {0.2, 0.4, 0.7, 1.1, 1.6};
-  for (std::size_t k = 0; k < 5; ++k) CHECK(runs[k].level == doctest::Approx(expected[k]).epsilon(1e-12));
+  for (std::size_t k = 0; k < 5; ++k)
+    CHECK(runs[k].level == doctest::Approx(expected[k]).epsilon(1e-12));
   for (const auto& r : runs) CHECK_FALSE(r.collapsed);
 }
 
@@ -90,11 +95,14 @@ TEST_CASE("hunt-and-fill: a collapse at the first level is bisected towards zero
 TEST_CASE("hunt-and-fill: bad options are refused") {
   edem::hunt_fill_options o;
   o.first = 0;
-  edem_test::expect_error<std::invalid_argument>([&] { (void)edem::hunt_fill_next({}, o); }, {"first level"});
+  edem_test::expect_error<std::invalid_argument>([&] { (void)edem::hunt_fill_next({}, o); },
+                                                 {"first level"});
   o = {};
   o.max_runs = 0;
-  edem_test::expect_error<std::invalid_argument>([&] { (void)edem::hunt_fill_next({}, o); }, {"max runs"});
+  edem_test::expect_error<std::invalid_argument>([&] { (void)edem::hunt_fill_next({}, o); },
+                                                 {"max runs"});
   o = {};
   o.tolerance = 1.5;
-  edem_test::expect_error<std::invalid_argument>([&] { (void)edem::hunt_fill_next({}, o); }, {"tolerance"});
+  edem_test::expect_error<std::invalid_argument>([&] { (void)edem::hunt_fill_next({}, o); },
+                                                 {"tolerance"});
 }

@@ -46,14 +46,16 @@ TEST_CASE("law explorer: the CN50 envelope, its energy, and fracture at D3 (hand
       CHECK(r.energy[k] == 0.0);
       continue;
     }
-    CHECK(r.force[k] == doctest::Approx(law_test::cn50_kN(path[k] * 1e3) * 1e3).epsilon(1e-12).scale(1.0));
+    CHECK(r.force[k] ==
+          doctest::Approx(law_test::cn50_kN(path[k] * 1e3) * 1e3).epsilon(1e-12).scale(1.0));
     if (k > 0) work += 0.5 * (r.force[k] + r.force[k - 1]) * (path[k] - path[k - 1]);
     // the trapezoids are exact on a piecewise-linear envelope sampled at its knees
     CHECK(r.energy[k] == doctest::Approx(work).epsilon(1e-9).scale(1e-9));
   }
 }
 
-TEST_CASE("law explorer: history carries over (slip_pinching unloads along the initial stiffness)") {
+TEST_CASE(
+    "law explorer: history carries over (slip_pinching unloads along the initial stiffness)") {
   const auto cn50 = edem::paper::cn50<double>();
   using pinch = edem::trilinear_with<edem::slip_pinching>;
   const std::vector<double> d{0.0, 0.005, 0.0045};

@@ -45,7 +45,8 @@ TEST_CASE("rigid panel: four corner nails, linear law: V / (gamma H) = k B^2 / (
   REQUIRE(c.angle.size() == 11);
   for (std::size_t i = 1; i < c.angle.size(); ++i) {
     CAPTURE(c.angle[i]);
-    CHECK(c.load[i] / (c.angle[i] * H) == doctest::Approx(k * B * B / (H * H + B * B)).epsilon(1e-9));
+    CHECK(c.load[i] / (c.angle[i] * H) ==
+          doctest::Approx(k * B * B / (H * H + B * B)).epsilon(1e-9));
   }
   CHECK(c.failed.empty());
 }
@@ -77,8 +78,8 @@ TEST_CASE("rigid panel: the load does the work the nails store (trilinear, befor
 TEST_CASE("rigid panel: nails break at D3 and the load falls") {
   const double B = 0.9, H = 2.5;
   const auto nails = perimeter(B, H, 6, 17);
-  const auto c = edem::rigid_panel_racking<edem::trilinear>(nails, B, H, edem::paper::cn50<double>(),
-                                                           0.1, 1e-4);
+  const auto c = edem::rigid_panel_racking<edem::trilinear>(nails, B, H,
+                                                            edem::paper::cn50<double>(), 0.1, 1e-4);
   REQUIRE_FALSE(c.failed.empty());
   CHECK(c.peak_load > 0);
   CHECK(c.load.back() < 0.5 * c.peak_load);

@@ -17,8 +17,8 @@
 namespace {
 using normal = edem::spring<edem::axial, edem::linear>;
 using rotational = edem::spring<edem::angular, edem::linear>;
-using frame_model = edem::model<double, 2, edem::particle_viscous, edem::central_difference,
-                                normal, rotational>;
+using frame_model =
+    edem::model<double, 2, edem::particle_viscous, edem::central_difference, normal, rotational>;
 using V = edem::vec<double, 2>;
 
 using edem_test::expect_error;
@@ -27,10 +27,10 @@ edem::build::frame_member_spec<double> timber(V a, V b, double spacing) {
   edem::build::frame_member_spec<double> s;
   s.start = a;
   s.end = b;
-  s.width = 0.1;     // m
-  s.depth = 0.12;    // m
-  s.moe = 7.5e9;     // Pa
-  s.density = 450;   // kg/m^3
+  s.width = 0.1;    // m
+  s.depth = 0.12;   // m
+  s.moe = 7.5e9;    // Pa
+  s.density = 450;  // kg/m^3
   s.spacing = spacing;
   return s;
 }
@@ -115,7 +115,7 @@ TEST_CASE("frame member: through points become particles; Ks from the mean arm")
   CHECK(mem.kn[0] == doctest::Approx(E * A / 0.1));
   CHECK(mem.kn[1] == doctest::Approx(E * A / 0.225));
   CHECK(mem.ks[0] == doctest::Approx(2 * E * I / (0.1 + 0.225)));  // vertex at 0.1
-  CHECK(mem.ks[1] == doctest::Approx(E * I / 0.225));               // uniform part
+  CHECK(mem.ks[1] == doctest::Approx(E * I / 0.225));              // uniform part
   CHECK(mem.node_at(V(0.1, 0)) == mem.nodes[1]);
   CHECK(mem.node_at(V(0.2, 0)) == edem::build::no_node);
   CHECK(m.particles().mass[static_cast<std::size_t>(mem.nodes[1])] ==
@@ -135,7 +135,7 @@ TEST_CASE("frame member: members share a corner particle or meet at coincident p
   frame_model m(1e-6, {0.05});
   const auto sill = edem::build::add_frame_member(m, timber(V(0, 0), V(1, 0), 0.25));  // 5
   auto cs = timber(V(1, 0), V(1, 1), 0.5);
-  cs.start_node = sill.last();  // pinned corner: shared particle
+  cs.start_node = sill.last();                               // pinned corner: shared particle
   const auto column = edem::build::add_frame_member(m, cs);  // 3 nodes, 2 new
   CHECK(column.first() == sill.last());
   CHECK(m.particles().size() == 7);
@@ -243,8 +243,7 @@ TEST_CASE("frame member: bad input is rejected with the value named, nothing add
   bad.end = V(0.5, 0.5 + 1.0);
   bad.start_node = p;
   bad.end_node = p;
-  expect_error<std::invalid_argument>([&] { edem::build::add_frame_member(m, bad); },
-                                      {"end_node"});
+  expect_error<std::invalid_argument>([&] { edem::build::add_frame_member(m, bad); }, {"end_node"});
   CHECK(m.particles().size() == 1);
   CHECK(m.springs<normal>().size() == 0);
 }

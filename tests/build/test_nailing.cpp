@@ -19,8 +19,8 @@ namespace {
 using normal = edem::spring<edem::axial, edem::linear>;
 using rotational = edem::spring<edem::angular, edem::linear>;
 using nail_spring = edem::spring<edem::slip, edem::linear>;
-using wall_model = edem::model<double, 2, edem::particle_viscous, edem::central_difference,
-                               normal, rotational, nail_spring>;
+using wall_model = edem::model<double, 2, edem::particle_viscous, edem::central_difference, normal,
+                               rotational, nail_spring>;
 using V = edem::vec<double, 2>;
 
 /// CN50 initial stiffness P1 / D1 = 0.75 kN / 0.6 mm (docs/method.md section 5, Table 1) [N/m].
@@ -71,8 +71,8 @@ TEST_CASE("nailing: layouts at a largest spacing, counted by hand") {
   CHECK(c[0] == V(0, 0));
   CHECK(c[6] == V(0.9, 0));
   CHECK(c[22] == V(0.9, 2.4));
-  expect_error<std::invalid_argument>([] { nail_positions_along<double>(V(0, 0), V(1, 0), -0.125); },
-                                      {"nail spacing", "= -0.125"});
+  expect_error<std::invalid_argument>(
+      [] { nail_positions_along<double>(V(0, 0), V(1, 0), -0.125); }, {"nail spacing", "= -0.125"});
   expect_error<std::invalid_argument>([] { nail_positions_along<double>(V(1, 1), V(1, 1), 0.15); },
                                       {"nail line length", "= 0"});
   expect_error<std::invalid_argument>(
@@ -140,13 +140,21 @@ TEST_CASE("nailing: bad positions are rejected with the position named, nothing 
   const auto sheet = edem::build::add_panel(m, plywood(0.4, 0.2, at));
   // (0.05, 0) is a panel node (cells of 0.05 m) but not a sill particle (0, 0.1, 0.2, ...)
   expect_error<std::invalid_argument>(
-      [&] { edem::build::add_nails<nail_spring>(m, {V(0.1, 0), V(0.05, 0)}, {k_cn50}, sheet, sill); },
-      {"nail position", "(0.050000000000000003, 0)", "frame members", "the nearest is (0", "`through`"});
+      [&] {
+        edem::build::add_nails<nail_spring>(m, {V(0.1, 0), V(0.05, 0)}, {k_cn50}, sheet, sill);
+      },
+      {"nail position", "(0.050000000000000003, 0)", "frame members", "the nearest is (0",
+       "`through`"});
   expect_error<std::invalid_argument>(
-      [&] { edem::build::add_nails<nail_spring>(m, {V(0.1, 0), V(0.11, 0)}, {k_cn50}, sheet, sill); },
+      [&] {
+        edem::build::add_nails<nail_spring>(m, {V(0.1, 0), V(0.11, 0)}, {k_cn50}, sheet, sill);
+      },
       {"nail position", "(0.11", "panel lattice node", "the nearest is (0.1"});
   expect_error<std::invalid_argument>(
-      [&] { edem::build::add_nails<nail_spring>(m, {V(0.1, 0), V(0.3, 0), V(0.1, 0)}, {k_cn50}, sheet, sill); },
+      [&] {
+        edem::build::add_nails<nail_spring>(m, {V(0.1, 0), V(0.3, 0), V(0.1, 0)}, {k_cn50}, sheet,
+                                            sill);
+      },
       {"nail position", "(0.10000000000000001, 0)", "repeats position 0"});
   expect_error<std::invalid_argument>(
       [&] { edem::build::add_nails<nail_spring>(m, at, {-k_cn50}, sheet, sill); },

@@ -56,7 +56,8 @@ double energy_at_strain(panel_model& m, double exx, double eyy, double gxy) {
 
 double continuum_energy(double area, double c11, double c22, double c12, double exx, double eyy,
                         double gxy) {
-  return t * area * (c11 * exx * exx / 2 + c22 * eyy * eyy / 2 + c12 * exx * eyy + G * gxy * gxy / 2);
+  return t * area *
+         (c11 * exx * exx / 2 + c22 * eyy * eyy / 2 + c12 * exx * eyy + G * gxy * gxy / 2);
 }
 }  // namespace
 
@@ -74,8 +75,10 @@ TEST_CASE("panel: counts, positions and tributary masses by hand") {
   CHECK(m.particles().position(sheet.node(2, 1))[0] == doctest::Approx(0.2));
   CHECK(m.particles().position(sheet.node(2, 1))[1] == doctest::Approx(0.1));
   const double cell = rho * t * 0.1 * 0.1;  // kg
-  CHECK(m.particles().mass[static_cast<std::size_t>(sheet.node(0, 0))] == doctest::Approx(cell / 4));
-  CHECK(m.particles().mass[static_cast<std::size_t>(sheet.node(1, 0))] == doctest::Approx(cell / 2));
+  CHECK(m.particles().mass[static_cast<std::size_t>(sheet.node(0, 0))] ==
+        doctest::Approx(cell / 4));
+  CHECK(m.particles().mass[static_cast<std::size_t>(sheet.node(1, 0))] ==
+        doctest::Approx(cell / 2));
   CHECK(m.particles().mass[static_cast<std::size_t>(sheet.node(1, 1))] == doctest::Approx(cell));
   CHECK(total_mass(m) == doctest::Approx(rho * t * 0.3 * 0.2).epsilon(1e-14));
   CHECK(sheet.mass == doctest::Approx(rho * t * 0.3 * 0.2).epsilon(1e-14));
@@ -93,10 +96,10 @@ TEST_CASE("panel: square cells: kd = G t, kx = ky = 2 kd inside, kd on the bound
   CHECK(sheet.cell(0, 0).kd == doctest::Approx(kd));
   CHECK(k[sheet.cell_diagonals[0][0]].k == doctest::Approx(kd));
   CHECK(k[sheet.cell_diagonals[5][1]].k == doctest::Approx(kd));
-  CHECK(k[sheet.horizontal_springs[0]].k == doctest::Approx(kd));      // bottom edge: kx / 2
+  CHECK(k[sheet.horizontal_springs[0]].k == doctest::Approx(kd));          // bottom edge: kx / 2
   CHECK(k[sheet.horizontal_springs[3 + 1]].k == doctest::Approx(2 * kd));  // middle row
-  CHECK(k[sheet.vertical_springs[0]].k == doctest::Approx(kd));        // left edge
-  CHECK(k[sheet.vertical_springs[1]].k == doctest::Approx(2 * kd));    // interior column
+  CHECK(k[sheet.vertical_springs[0]].k == doctest::Approx(kd));            // left edge
+  CHECK(k[sheet.vertical_springs[1]].k == doctest::Approx(2 * kd));        // interior column
   // the literal lattice: full stiffness on the boundary
   panel_model m2(1e-6);
   auto spec = plywood(0.3, 0.2, 0.1);
@@ -155,7 +158,8 @@ TEST_CASE("panel: a homogeneous strain stores exactly the continuum energy (the 
       CAPTURE(s.exx);
       CAPTURE(s.gxy);
       CHECK(energy_at_strain(m, s.exx, s.eyy, s.gxy) ==
-            doctest::Approx(continuum_energy(0.06, 3 * G, 3 * G, G, s.exx, s.eyy, s.gxy)).epsilon(1e-5));
+            doctest::Approx(continuum_energy(0.06, 3 * G, 3 * G, G, s.exx, s.eyy, s.gxy))
+                .epsilon(1e-5));
     }
   }
   SUBCASE("rectangular and non-uniform cells, isotropic rule") {
@@ -165,7 +169,8 @@ TEST_CASE("panel: a homogeneous strain stores exactly the continuum energy (the 
     edem::build::add_panel(m, spec);
     for (const auto& s : cases)
       CHECK(energy_at_strain(m, s.exx, s.eyy, s.gxy) ==
-            doctest::Approx(continuum_energy(0.06, 3 * G, 3 * G, G, s.exx, s.eyy, s.gxy)).epsilon(1e-5));
+            doctest::Approx(continuum_energy(0.06, 3 * G, 3 * G, G, s.exx, s.eyy, s.gxy))
+                .epsilon(1e-5));
   }
   SUBCASE("orthotropic edge rule: C11 = modulus_x, C22 = modulus_y, C12 = G") {
     panel_model m(1e-6);
@@ -174,8 +179,9 @@ TEST_CASE("panel: a homogeneous strain stores exactly the continuum energy (the 
     spec.modulus_y = 3e9;
     edem::build::add_panel(m, spec);
     for (const auto& s : cases)
-      CHECK(energy_at_strain(m, s.exx, s.eyy, s.gxy) ==
-            doctest::Approx(continuum_energy(0.06, 6e9, 3e9, G, s.exx, s.eyy, s.gxy)).epsilon(1e-5));
+      CHECK(
+          energy_at_strain(m, s.exx, s.eyy, s.gxy) ==
+          doctest::Approx(continuum_energy(0.06, 6e9, 3e9, G, s.exx, s.eyy, s.gxy)).epsilon(1e-5));
   }
   SUBCASE("literal lattice (full boundary edges): pure shear unchanged, extension stiffer") {
     panel_model m(1e-6);
@@ -209,22 +215,27 @@ TEST_CASE("panel: bad input is rejected with the value named, nothing added") {
   const auto ok = plywood(0.3, 0.2, 0.1);
   auto bad = ok;
   bad.width = -0.25;
-  expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); }, {"panel width", "= -0.25"});
+  expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); },
+                                      {"panel width", "= -0.25"});
   bad = ok;
   bad.height = 0;
-  expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); }, {"panel height", "= 0"});
+  expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); },
+                                      {"panel height", "= 0"});
   bad = ok;
   bad.thickness = 0;
-  expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); }, {"thickness", "= 0"});
+  expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); },
+                                      {"thickness", "= 0"});
   bad = ok;
   bad.shear_modulus = -1;
-  expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); }, {"shear modulus", "-1"});
+  expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); },
+                                      {"shear modulus", "-1"});
   bad = ok;
   bad.density = 0;
   expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); }, {"density", "= 0"});
   bad = ok;
   bad.cell = 0;
-  expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); }, {"cell size", "= 0"});
+  expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); },
+                                      {"cell size", "= 0"});
   bad = ok;
   bad.cell = 0.5;
   expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); },
@@ -241,7 +252,8 @@ TEST_CASE("panel: bad input is rejected with the value named, nothing added") {
                                       {"aspect ratio", "= 4", "sqrt(3)"});
   bad = ok;
   bad.modulus_x = 6e9;  // modulus_y missing
-  expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); }, {"modulus_y", "= 0"});
+  expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); },
+                                      {"modulus_y", "= 0"});
   bad = ok;
   bad.modulus_x = 0.4e9;  // below the square lattice's minimum G
   bad.modulus_y = 3e9;

@@ -116,7 +116,8 @@ TEST_CASE("cli: ranges accept their ends as stated and refuse beyond, in the opt
   expect_error(c, {"--d3-mm", "0"}, "--d3-mm: 0 is out of range: expected > 0 [mm]");
   expect_error(c, {"--d3-mm", "-5"}, "--d3-mm: -5 is out of range: expected > 0 [mm]");
   expect_error(c, {"--d3-mm=-0.0"}, "--d3-mm: -0.0 is out of range");  // as typed
-  expect_error(c, {"--h", "0.0500001"}, "--h: 0.0500001 is out of range: expected [0, 0.05] (drag)");
+  expect_error(c, {"--h", "0.0500001"},
+               "--h: 0.0500001 is out of range: expected [0, 0.05] (drag)");
   expect_error(c, {"--h", "-1e-9"}, "--h: -1e-9 is out of range");
   expect_error(c, {"--zeta", "1"}, "--zeta: 1 is out of range: expected [0, 1)");
   expect_error(c, {"--count", "0"}, "--count: 0 is out of range: expected >= 1");

@@ -110,7 +110,8 @@ TEST_CASE("end bearing from timber values: EN 338 C24 and EN 1995-1-1 6.1.5 by h
   CHECK(force(p, st, -(dy + 5e-3)) == doctest::Approx(-(40625.0 + 3.7e6 * 5e-3)).epsilon(1e-12));
   edem::timber::end_bearing_spec two = s;
   two.continuing_sides = 2;
-  CHECK(edem::timber::end_bearing(two).p1 == doctest::Approx(1.25 * 2.5e6 * 0.1 * 0.16).epsilon(1e-12));
+  CHECK(edem::timber::end_bearing(two).p1 ==
+        doctest::Approx(1.25 * 2.5e6 * 0.1 * 0.16).epsilon(1e-12));
   edem::timber::end_bearing_spec bad = s;
   bad.continuing_sides = 3;
   CHECK_THROWS_AS(edem::timber::end_bearing(bad), std::invalid_argument);
@@ -170,5 +171,6 @@ TEST_CASE("tension_only: a hysteretic law that would push back is cut at zero") 
   }
   // pulled again past the old excursion: back on the envelope
   for (double mm = -3.0; mm <= 6.0; mm += 0.1) clamp::evaluate(c, st, mm * 1e-3);
-  CHECK(clamp::evaluate(c, st, 6e-3).force == doctest::Approx(law_test::c120_kN(6.0) * 1e3).epsilon(1e-9));
+  CHECK(clamp::evaluate(c, st, 6e-3).force ==
+        doctest::Approx(law_test::c120_kN(6.0) * 1e3).epsilon(1e-9));
 }

@@ -37,8 +37,8 @@ void check_energy_derivative(const typename L::template params<S>& p,
       const S E_plus = L::energy(p, virgin, static_cast<S>(d + h));
       const S E_minus = L::energy(p, virgin, static_cast<S>(d - h));
       // the actual step in S (the arguments were rounded to S)
-      const double dd = static_cast<double>(static_cast<S>(d + h)) -
-                        static_cast<double>(static_cast<S>(d - h));
+      const double dd =
+          static_cast<double>(static_cast<S>(d + h)) - static_cast<double>(static_cast<S>(d - h));
       const double fd = static_cast<double>(E_plus - E_minus) / dd;
       typename L::template state<S> st{};
       const double P = static_cast<double>(L::evaluate(p, st, static_cast<S>(d)).force);
@@ -79,14 +79,20 @@ void check_zero_and_broken(const typename L::template params<S>& p, S d_break) {
 
 TEST_CASE_TEMPLATE("conformance: force = dE/dd inside every branch", S, float, double) {
   const auto cn50 = edem::paper::cn50<S>();
-  check_energy_derivative<edem::trilinear, S>(
-      cn50, {{0, 0.6e-3}, {0.6e-3, 15e-3}, {15e-3, 25e-3}, {-0.6e-3, 0}, {-15e-3, -0.6e-3},
-             {-25e-3, -15e-3}});
+  check_energy_derivative<edem::trilinear, S>(cn50, {{0, 0.6e-3},
+                                                     {0.6e-3, 15e-3},
+                                                     {15e-3, 25e-3},
+                                                     {-0.6e-3, 0},
+                                                     {-15e-3, -0.6e-3},
+                                                     {-25e-3, -15e-3}});
   for (const auto past : {edem::continuation::hold, edem::continuation::extend}) {
     const auto c120 = edem::paper::c120<S>(past);
-    check_energy_derivative<edem::pentalinear, S>(
-        c120, {{0, 0.5e-3}, {0.5e-3, 13e-3}, {13e-3, 18e-3}, {-2e-3, 0}, {-16e-3, -2e-3},
-               {-40e-3, -16e-3}});
+    check_energy_derivative<edem::pentalinear, S>(c120, {{0, 0.5e-3},
+                                                         {0.5e-3, 13e-3},
+                                                         {13e-3, 18e-3},
+                                                         {-2e-3, 0},
+                                                         {-16e-3, -2e-3},
+                                                         {-40e-3, -16e-3}});
   }
   const auto pl = edem::piecewise_linear_envelope::from_points<S>(
       {{S(1e-3), S(100)}, {S(3e-3), S(200)}, {S(4e-3), S(150)}, {S(6e-3), S(250)}},
@@ -95,7 +101,8 @@ TEST_CASE_TEMPLATE("conformance: force = dE/dd inside every branch", S, float, d
       pl, {{0, 1e-3}, {1e-3, 3e-3}, {3e-3, 4e-3}, {4e-3, 6e-3}, {6e-3, 10e-3}, {-3e-3, -1e-3}});
 }
 
-TEST_CASE_TEMPLATE("conformance: zero force at rest, fracture at and past the limit", S, float, double) {
+TEST_CASE_TEMPLATE("conformance: zero force at rest, fracture at and past the limit", S, float,
+                   double) {
   const auto cn50 = edem::paper::cn50<S>();
   const auto c120 = edem::paper::c120<S>();
   check_zero_and_broken<edem::trilinear, S>(cn50, cn50.d3);
@@ -106,8 +113,7 @@ TEST_CASE_TEMPLATE("conformance: zero force at rest, fracture at and past the li
   check_zero_and_broken<edem::pentalinear_with<edem::slip_pinching>, S>(c120, S(0.03));
 }
 
-TEST_CASE_TEMPLATE("conformance: first loading of every rule is the envelope", S, float,
-                   double) {
+TEST_CASE_TEMPLATE("conformance: first loading of every rule is the envelope", S, float, double) {
   const auto cn50 = edem::paper::cn50<S>();
   const auto c120 = edem::paper::c120<S>(edem::continuation::extend);
   check_first_loading<edem::trilinear_with<edem::elastic_unloading>, S>(cn50, 24.9e-3, 0.1e-3);
@@ -121,4 +127,3 @@ TEST_CASE_TEMPLATE("conformance: first loading of every rule is the envelope", S
   static_assert(!edem::LawWithEnergy<edem::trilinear_with<edem::slip_pinching>, S>);
   static_assert(!edem::LawWithEnergy<edem::pentalinear_with<edem::elastic_unloading>, S>);
 }
-

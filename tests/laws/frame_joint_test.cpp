@@ -24,8 +24,8 @@ namespace {
 using joint_axial = edem::spring<edem::axial_component, edem::pentalinear>;
 using joint_shear = edem::spring<edem::shear_component, edem::linear>;
 using joint_shear_nl = edem::spring<edem::shear_component, edem::trilinear>;
-using frame_model = edem::model<double, 2, edem::no_damping, edem::central_difference,
-                                joint_axial, joint_shear, joint_shear_nl>;
+using frame_model = edem::model<double, 2, edem::no_damping, edem::central_difference, joint_axial,
+                                joint_shear, joint_shear_nl>;
 constexpr double dt = 1.0 / 1024.0;
 
 /// Sill node 0 fixed at the origin, column node 1 coincident and driven by u(k) (m).
@@ -46,8 +46,7 @@ struct joint_specimen {
 
 }  // namespace
 
-TEST_CASE(
-    "frame joint: C120 axial + linear shear; tension fracture removes the shear spring") {
+TEST_CASE("frame joint: C120 axial + linear shear; tension fracture removes the shear spring") {
   const double ks = 2e6;  // N/m, shear stiffness of the joint (a user's choice)
   std::vector<edem::vec<double, 2>> u;
   for (int k = 0; k <= 400; ++k) u.emplace_back(-0.01e-3 * k, 0.05e-3 * k);  // to 20 mm up
@@ -116,8 +115,7 @@ TEST_CASE("frame joint: compression bearing and a trilinear shear that breaks fi
     if (!sh.broken[0]) {
       CHECK_FALSE(ax.broken[0]);
       CHECK(ax.force[0] == doctest::Approx(1e3 * law_test::c120_kN(u[k][1] * 1e3)).epsilon(1e-9));
-      CHECK(sh.force[0] ==
-            doctest::Approx(1e3 * law_test::cn50_kN(-u[k][0] * 1e3)).epsilon(1e-9));
+      CHECK(sh.force[0] == doctest::Approx(1e3 * law_test::cn50_kN(-u[k][0] * 1e3)).epsilon(1e-9));
       const edem::vec<double, 2> net = sp.m.particles().force(0) + sp.m.particles().force(1);
       CHECK(net.norm() <= 1e-9 * 3e4);
     } else {
@@ -133,8 +131,7 @@ TEST_CASE("frame joint: compression bearing and a trilinear shear that breaks fi
   CHECK(rec.events[1].store == frame_model::store_index<joint_axial>);
   CHECK(rec.events[1].step == rec.events[0].step);  // removed in the same step
   // the axial component was bearing at -5 mm: Table 2 compression, -(12 + 13 * 3/14) kN
-  CHECK(rec.events[1].force_before ==
-        doctest::Approx(1e3 * law_test::c120_kN(-5.0)).epsilon(1e-9));
+  CHECK(rec.events[1].force_before == doctest::Approx(1e3 * law_test::c120_kN(-5.0)).epsilon(1e-9));
 }
 
 TEST_CASE("frame joint: links are checked") {
@@ -153,8 +150,8 @@ TEST_CASE("model: fracture links remove linked springs in the same step, along c
   // three in that step, reported in link order and counted
   using axial_pl = edem::spring<edem::axial, edem::pentalinear>;
   using axial_lin = edem::spring<edem::axial, edem::linear>;
-  using chain_model = edem::model<double, 2, edem::no_damping, edem::central_difference,
-                                  axial_pl, axial_lin>;
+  using chain_model =
+      edem::model<double, 2, edem::no_damping, edem::central_difference, axial_pl, axial_lin>;
   chain_model m(dt);
   m.add_particle({0, 0}, 1.0);
   for (int i = 1; i <= 3; ++i) m.add_particle({static_cast<double>(i), 1.0}, 1.0);

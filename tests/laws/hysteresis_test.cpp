@@ -113,7 +113,7 @@ TEST_CASE_TEMPLATE("slip_pinching: loops of a signed nail joint (CN50)", S, floa
   CHECK(P[i] == kN<S>(-P12));
   CHECK(P[at(-11, i)] == kN<S>(k0 * (-11 - g4)));
   CHECK(P[at(0, i)] == kN<S>(P20 * (0 - g4) / (20 - g4)));  // towards (20, P20)
-  CHECK(P[at(20, i)] == kN<S>(P20));                         // rejoins the descending branch
+  CHECK(P[at(20, i)] == kN<S>(P20));                        // rejoins the descending branch
   CHECK(P[at(22, i)] == kN<S>(1.4));
   CHECK(P[at(24.99, i)] == kN<S>(cn50_kN(24.99)));
   // fracture at the first sample at or past D3 = 25 mm, then nothing
@@ -130,7 +130,7 @@ TEST_CASE_TEMPLATE("slip_pinching: a slip joint (d >= 0) has a zero-force gap", 
   const auto d = law_test::path({0, 10, 0, 10, 0, 10}, 0.01);
   const auto P = run<L, S>(p, d);
   const double A = cn50_kN(10), g1 = 10 - A / k0;
-  for (const double x : P) CHECK(x >= 0.0);  // never negative for d >= 0
+  for (const double x : P) CHECK(x >= 0.0);           // never negative for d >= 0
   const std::size_t c1 = find(d, 10, find(d, 0, 1));  // second arrival at 10
   const std::size_t c2 = find(d, 10, find(d, 0, c1));
   CHECK(P[find(d, 5, c1)] == kN<S>(0));                  // unloading: gap
@@ -145,8 +145,8 @@ TEST_CASE_TEMPLATE("elastic_unloading: loops of a frame joint (C120, tension/com
                    float, double) {
   using L = edem::pentalinear_with<edem::elastic_unloading>;
   const auto p = edem::paper::c120<S>();
-  const double kt = 3.2 / 0.5, kc = 12.0 / 2.0;                 // initial stiffnesses, kN/mm
-  const double k2t = (8.5 - 3.2) / 12.5, k2c = 13.0 / 14.0;     // second slopes
+  const double kt = 3.2 / 0.5, kc = 12.0 / 2.0;              // initial stiffnesses, kN/mm
+  const double k2t = (8.5 - 3.2) / 12.5, k2c = 13.0 / 14.0;  // second slopes
   auto lower = [&](double x) { return std::min(0.0, -12.0 + k2c * (x + 2.0)); };  // -d < D4
   auto upper = [&](double x) { return std::max(0.0, 3.2 + k2t * (x - 0.5)); };    // d < D1
   // 0 -> 8 -> -1 -> 8 -> 14 (descending) -> -10 -> 19 (fracture at 18) -> 5
@@ -158,9 +158,9 @@ TEST_CASE_TEMPLATE("elastic_unloading: loops of a frame joint (C120, tension/com
     REQUIRE(i < d.size());
     return i;
   };
-  const double A = c120_kN(8);      // 6.38
-  const double o1 = 8 - A / kt;     // plastic offset after loading to 8 mm
-  const double D = lower(-1);       // compression yield reached at -1 mm (post-yield line)
+  const double A = c120_kN(8);   // 6.38
+  const double o1 = 8 - A / kt;  // plastic offset after loading to 8 mm
+  const double D = lower(-1);    // compression yield reached at -1 mm (post-yield line)
   const double o2 = -1 - D / kc;
   const double o3 = 14 - c120_kN(14) / kt;
   const double E10 = c120_kN(-10);  // -19.43
@@ -183,8 +183,8 @@ TEST_CASE_TEMPLATE("elastic_unloading: loops of a frame joint (C120, tension/com
   const double df = (kt * o2 + 3.2 - 0.5 * k2t) / (kt - k2t);   // elastic line meets envelope
   CHECK(dc == doctest::Approx(6.2854).epsilon(1e-4));
   CHECK(df == doctest::Approx(1.4052).epsilon(1e-4));
-  const double area = -law_test::shoelace(
-      {{8, A}, {o1, 0}, {dc, lower(dc)}, {-1, D}, {o2, 0}, {df, c120_kN(df)}});
+  const double area =
+      -law_test::shoelace({{8, A}, {o1, 0}, {dc, lower(dc)}, {-1, D}, {o2, 0}, {df, c120_kN(df)}});
   const double loop = law_test::work(d, P, a1, a2);
   CHECK(area > 0);
   // sampling every 0.01 mm cuts the loop's corners: <= h^2 dk / 8 = 6e-5 J at each of 4 kinks

@@ -22,11 +22,9 @@ namespace {
 // One model type with all the spring types under test keeps the compile time down; each test
 // adds a single spring of one type.
 template <class S>
-using one_spring_model =
-    edem::model<S, 2, edem::no_damping, edem::central_difference,
-                edem::spring<edem::slip, edem::trilinear>,
-                edem::spring<edem::axial, edem::trilinear>,
-                edem::spring<edem::axial, edem::pentalinear>>;
+using one_spring_model = edem::model<
+    S, 2, edem::no_damping, edem::central_difference, edem::spring<edem::slip, edem::trilinear>,
+    edem::spring<edem::axial, edem::trilinear>, edem::spring<edem::axial, edem::pentalinear>>;
 
 template <class S>
 double tol_model() {
@@ -57,8 +55,10 @@ template <class S, class M>
 void check_force(const M& m, double fx, double fy) {
   const auto fj = m.particles().force(1);
   const double scale = std::abs(fx) + std::abs(fy);
-  CHECK(static_cast<double>(fj[0]) == doctest::Approx(fx).epsilon(10 * tol_model<S>()).scale(scale));
-  CHECK(static_cast<double>(fj[1]) == doctest::Approx(fy).epsilon(10 * tol_model<S>()).scale(scale));
+  CHECK(static_cast<double>(fj[0]) ==
+        doctest::Approx(fx).epsilon(10 * tol_model<S>()).scale(scale));
+  CHECK(static_cast<double>(fj[1]) ==
+        doctest::Approx(fy).epsilon(10 * tol_model<S>()).scale(scale));
 }
 
 }  // namespace
@@ -72,8 +72,7 @@ TEST_CASE("conformance: slip + trilinear in a model") {
   const double P = 1e3 * law_test::cn50_kN(5.0);
   check_net_zero<S>(m, P);
   check_force<S>(m, -P * 0.6, -P * 0.8);
-  CHECK(static_cast<double>(m.springs<nail>().force[0]) ==
-        doctest::Approx(P).epsilon(1e-5));
+  CHECK(static_cast<double>(m.springs<nail>().force[0]) == doctest::Approx(P).epsilon(1e-5));
 }
 
 TEST_CASE("conformance: axial + trilinear / pentalinear in a model") {

@@ -61,8 +61,7 @@ TEST_CASE_TEMPLATE("pentalinear: fracture at D3 in tension only", S, float, doub
   }
 }
 
-TEST_CASE_TEMPLATE("pentalinear: compression branches and both continuations", S, float,
-                   double) {
+TEST_CASE_TEMPLATE("pentalinear: compression branches and both continuations", S, float, double) {
   const auto hold = c120_si<S>(edem::continuation::hold);
   const auto ext = c120_si<S>(edem::continuation::extend);
   for (const auto* p : {&hold, &ext}) {
@@ -107,10 +106,10 @@ TEST_CASE_TEMPLATE("pentalinear: energy and stiffness", S, float, double) {
   const auto hold = c120_si<S>(edem::continuation::hold);
   const auto ext = c120_si<S>(edem::continuation::extend);
   const law::state<S> st{};
-  const double e4 = 12000.0 * 2e-3 / 2;                      // 12 J
-  const double e5 = e4 + (12000.0 + 25000.0) / 2 * 14e-3;    // 271 J
-  const double e1 = 3200.0 * 0.5e-3 / 2;                     // 0.8 J
-  const double e2 = e1 + (3200.0 + 8500.0) / 2 * 12.5e-3;    // 73.925 J
+  const double e4 = 12000.0 * 2e-3 / 2;                    // 12 J
+  const double e5 = e4 + (12000.0 + 25000.0) / 2 * 14e-3;  // 271 J
+  const double e1 = 3200.0 * 0.5e-3 / 2;                   // 0.8 J
+  const double e2 = e1 + (3200.0 + 8500.0) / 2 * 12.5e-3;  // 73.925 J
   auto E = [&](const law::params<S>& p, double d) {
     return static_cast<double>(law::energy(p, st, static_cast<S>(d)));
   };
@@ -129,8 +128,8 @@ TEST_CASE_TEMPLATE("pentalinear: energy and stiffness", S, float, double) {
 
 TEST_CASE("pentalinear: bad parameters throw, naming the parameter") {
   using P = edem::pentalinear::params<double>;
-  const P good{0.5e-3, 3200, 13e-3, 8500, 18e-3, 6000, 2e-3, 12000, 16e-3, 25000,
-               edem::continuation::hold};
+  const P good{
+      0.5e-3, 3200, 13e-3, 8500, 18e-3, 6000, 2e-3, 12000, 16e-3, 25000, edem::continuation::hold};
   CHECK_NOTHROW(edem::pentalinear::validate(good));
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   struct bad_case {

@@ -47,11 +47,11 @@ TEST_CASE_TEMPLATE("piecewise_linear: every segment and continuation", S, float,
   const auto frac = four_points<S>(edem::continuation::fracture);
   for (const auto* p : {&hold, &ext, &frac}) {
     CHECK(force(*p, 0.0) == 0.0);
-    CHECK(force(*p, 0.5e-3) == doctest::Approx(50.0).epsilon(1e-5));   // 100 * 0.5
+    CHECK(force(*p, 0.5e-3) == doctest::Approx(50.0).epsilon(1e-5));  // 100 * 0.5
     CHECK(force(*p, 1e-3) == doctest::Approx(100.0).epsilon(1e-5));
-    CHECK(force(*p, 2e-3) == doctest::Approx(150.0).epsilon(1e-5));    // 100 + 100 * 1/2
-    CHECK(force(*p, 3.5e-3) == doctest::Approx(175.0).epsilon(1e-5));  // descending: 200 - 25
-    CHECK(force(*p, 5e-3) == doctest::Approx(200.0).epsilon(1e-5));    // 150 + 100 * 1/2
+    CHECK(force(*p, 2e-3) == doctest::Approx(150.0).epsilon(1e-5));      // 100 + 100 * 1/2
+    CHECK(force(*p, 3.5e-3) == doctest::Approx(175.0).epsilon(1e-5));    // descending: 200 - 25
+    CHECK(force(*p, 5e-3) == doctest::Approx(200.0).epsilon(1e-5));      // 150 + 100 * 1/2
     CHECK(force(*p, -3.5e-3) == doctest::Approx(-175.0).epsilon(1e-5));  // antisymmetric
   }
   CHECK(force(hold, 8e-3) == doctest::Approx(250.0).epsilon(1e-5));
@@ -71,8 +71,7 @@ TEST_CASE_TEMPLATE("piecewise_linear: every segment and continuation", S, float,
   CHECK_FALSE(law::evaluate(ext, st3, S(-1)).broken);
 }
 
-TEST_CASE_TEMPLATE("piecewise_linear: exact values at the points, continuity", S, float,
-                   double) {
+TEST_CASE_TEMPLATE("piecewise_linear: exact values at the points, continuity", S, float, double) {
   const auto p = four_points<S>(edem::continuation::hold);
   const S inf = std::numeric_limits<S>::infinity();
   const double P[] = {100, 200, 150, 250};
@@ -141,8 +140,14 @@ TEST_CASE("piecewise_linear: bad parameters throw, naming the parameter") {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   CHECK_THROWS_WITH_AS(law::validate(P{}), doctest::Contains("piecewise_linear number of points"),
                        std::invalid_argument);
-  CHECK_THROWS_WITH_AS(env::from_points<double>({{1e-3, 1}, {2e-3, 1}, {3e-3, 1}, {4e-3, 1},
-                                                 {5e-3, 1}, {6e-3, 1}, {7e-3, 1}, {8e-3, 1},
+  CHECK_THROWS_WITH_AS(env::from_points<double>({{1e-3, 1},
+                                                 {2e-3, 1},
+                                                 {3e-3, 1},
+                                                 {4e-3, 1},
+                                                 {5e-3, 1},
+                                                 {6e-3, 1},
+                                                 {7e-3, 1},
+                                                 {8e-3, 1},
                                                  {9e-3, 1}}),
                        doctest::Contains("number of points"), std::invalid_argument);
   struct bad_case {
@@ -171,6 +176,6 @@ TEST_CASE("piecewise_linear: bad parameters throw, naming the parameter") {
                        std::invalid_argument);
   // descending segments are fine with hold and fracture
   CHECK_NOTHROW(law::validate(env::from_points<double>({{1e-3, 100}, {2e-3, 50}})));
-  CHECK_NOTHROW(law::validate(
-      env::from_points<double>({{1e-3, 100}, {2e-3, 50}}, edem::continuation::hold)));
+  CHECK_NOTHROW(
+      law::validate(env::from_points<double>({{1e-3, 100}, {2e-3, 50}}, edem::continuation::hold)));
 }

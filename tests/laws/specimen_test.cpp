@@ -160,15 +160,16 @@ TEST_CASE("specimen: C120 frame joint in compression (embedment), both continuat
         edem::paper::c120<double>(extend ? edem::continuation::extend : edem::continuation::hold);
     const auto r = run_specimen<clamp>(p, L0, ramp(-0.05e-3, 600));  // to -30 mm
     CHECK(r.fractures.events.empty());
-    CHECK(r.P[20] == doctest::Approx(-6000.0).epsilon(1e-9));    // -1 mm
-    CHECK(r.P[40] == doctest::Approx(-12000.0).epsilon(1e-9));   // -2 mm = D4
-    CHECK(r.P[180] == doctest::Approx(-18500.0).epsilon(1e-9));  // -9 mm
-    CHECK(r.P[320] == doctest::Approx(-25000.0).epsilon(1e-9));  // -16 mm = D5
+    CHECK(r.P[20] == doctest::Approx(-6000.0).epsilon(1e-9));                        // -1 mm
+    CHECK(r.P[40] == doctest::Approx(-12000.0).epsilon(1e-9));                       // -2 mm = D4
+    CHECK(r.P[180] == doctest::Approx(-18500.0).epsilon(1e-9));                      // -9 mm
+    CHECK(r.P[320] == doctest::Approx(-25000.0).epsilon(1e-9));                      // -16 mm = D5
     CHECK(r.P[600] == doctest::Approx(extend ? -38000.0 : -25000.0).epsilon(1e-9));  // -30 mm
     for (std::size_t k = 0; k < r.d.size(); ++k) {
       CAPTURE(k);
-      CHECK(r.P[k] ==
-            doctest::Approx(1e3 * law_test::c120_kN(r.d[k] * 1e3, extend)).epsilon(1e-9).scale(1.0));
+      CHECK(
+          r.P[k] ==
+          doctest::Approx(1e3 * law_test::c120_kN(r.d[k] * 1e3, extend)).epsilon(1e-9).scale(1.0));
     }
   }
 }

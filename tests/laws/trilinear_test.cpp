@@ -43,13 +43,13 @@ TEST_CASE_TEMPLATE("trilinear: each branch at hand-computed points (CN50)", S, f
   // P2 + (P3-P2)(d-D2)/(D3-D2) on the descending third.
   const point points[] = {
       {0.0, 0.0},
-      {0.3e-3, 375.0},                    // 750 * 0.3/0.6
-      {0.6e-3, 750.0},                    // D1
-      {7.8e-3, 1250.0},                   // 750 + 1000 * 7.2/14.4
+      {0.3e-3, 375.0},   // 750 * 0.3/0.6
+      {0.6e-3, 750.0},   // D1
+      {7.8e-3, 1250.0},  // 750 + 1000 * 7.2/14.4
       {10.0e-3, 750.0 + 1000.0 * 9.4 / 14.4},
-      {15.0e-3, 1750.0},                  // D2
-      {20.0e-3, 1500.0},                  // 1750 - 500 * 5/10
-      {24.0e-3, 1300.0},                  // 1750 - 500 * 9/10
+      {15.0e-3, 1750.0},  // D2
+      {20.0e-3, 1500.0},  // 1750 - 500 * 5/10
+      {24.0e-3, 1300.0},  // 1750 - 500 * 9/10
   };
   for (const auto& pt : points) {
     CAPTURE(pt.d);
@@ -58,8 +58,7 @@ TEST_CASE_TEMPLATE("trilinear: each branch at hand-computed points (CN50)", S, f
   }
 }
 
-TEST_CASE_TEMPLATE("trilinear: continuous at D1 and D2 (left and right limits)", S, float,
-                   double) {
+TEST_CASE_TEMPLATE("trilinear: continuous at D1 and D2 (left and right limits)", S, float, double) {
   const auto p = cn50_si<S>();
   const S inf = std::numeric_limits<S>::infinity();
   const S D[] = {p.d1, p.d2};
@@ -162,9 +161,9 @@ TEST_CASE("trilinear: bad parameters throw, naming the parameter") {
       {{0.6e-3, 750, 0.6e-3, 1750, 25e-3, 1250}, "trilinear D2"},  // D2 == D1
       {{0.6e-3, 750, 0.5e-3, 1750, 25e-3, 1250}, "trilinear D2"},
       {{0.6e-3, 750, nan, 1750, 25e-3, 1250}, "trilinear D2"},
-      {{0.6e-3, 750, 15e-3, 700, 25e-3, 1250}, "trilinear P2"},    // 2nd branch descends
+      {{0.6e-3, 750, 15e-3, 700, 25e-3, 1250}, "trilinear P2"},  // 2nd branch descends
       {{0.6e-3, 750, 15e-3, 0.0, 25e-3, 1250}, "trilinear P2"},
-      {{0.6e-3, 750, 15e-3, 1750, 15e-3, 1250}, "trilinear D3"},   // D3 == D2
+      {{0.6e-3, 750, 15e-3, 1750, 15e-3, 1250}, "trilinear D3"},  // D3 == D2
       {{0.6e-3, 750, 15e-3, 1750, inf, 1250}, "trilinear D3"},
       {{0.6e-3, 750, 15e-3, 1750, 25e-3, 0.0}, "trilinear P3"},
       {{0.6e-3, 750, 15e-3, 1750, 25e-3, nan}, "trilinear P3"},

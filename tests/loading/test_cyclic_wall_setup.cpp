@@ -41,7 +41,8 @@ struct loop_result {
 template <class Wall>
 loop_result one_cycle(const shear_wall_params& base, double amplitude) {
   shear_wall_params p = base;
-  const edem::loading::cyclic_history u(edem::loading::protocol{"one", {{amplitude, 1}}, p.rate, 0});
+  const edem::loading::cyclic_history u(
+      edem::loading::protocol{"one", {{amplitude, 1}}, p.rate, 0});
   p.drive = u.function();
   p.duration = u.duration();
   Wall w(p);
@@ -52,7 +53,8 @@ loop_result one_cycle(const shear_wall_params& base, double amplitude) {
         r.d.push_back(s.displacement);
         r.P.push_back(s.load);
         r.drive.push_back(s.drive);
-        r.expected_max_drive_error = std::max(r.expected_max_drive_error, std::abs(s.drive - u(s.time)));
+        r.expected_max_drive_error =
+            std::max(r.expected_max_drive_error, std::abs(s.drive - u(s.time)));
       },
       {});
   return r;

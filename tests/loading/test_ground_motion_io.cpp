@@ -69,13 +69,15 @@ TEST_CASE("ground motion AT2 reader errors name file line and expectation") {
       [] { (void)eio::read_at2(write_file("e4.AT2", "h\nh\nh\nNPTS= 2, DT= .01\n1 2 3\n")); },
       {"e4.AT2:5", "more values than NPTS"});
   expect_error<eio::ground_motion_error>(  // a huge NPTS is refused, nothing allocated
-      [] { (void)eio::read_at2(write_file("e5.AT2", "h\nh\nh\nNPTS= 99999999999, DT= .01\n1 2\n")); },
+      [] {
+        (void)eio::read_at2(write_file("e5.AT2", "h\nh\nh\nNPTS= 99999999999, DT= .01\n1 2\n"));
+      },
       {"e5.AT2:4", "NPTS", "expected an integer"});
   expect_error<eio::ground_motion_error>(
       [] { (void)eio::read_at2(write_file("e6.AT2", "h\nh\nh\nNPTS= 2, DT= -1\n1 2\n")); },
       {"DT", "(0, 10]"});
-  expect_error<eio::ground_motion_error>([] { (void)eio::read_at2(write_file("e7.AT2", "h\nh\n")); },
-                                         {"e7.AT2", "4 header lines"});
+  expect_error<eio::ground_motion_error>(
+      [] { (void)eio::read_at2(write_file("e7.AT2", "h\nh\n")); }, {"e7.AT2", "4 header lines"});
   expect_error<eio::ground_motion_error>(
       [] { (void)eio::read_at2(write_file("e8.AT2", "h\nh\nh\nNPTS= 2, DT= .01\n1e999 2\n")); },
       {"e8.AT2:5", "1e999"});
@@ -100,7 +102,9 @@ TEST_CASE("ground motion K-NET reader applies scale factor and removes mean") {
   REQUIRE(g.accel.size() == 9);
   const double f = 3920.0 / 6182761.0;  // gal per count
   const double mean = 5000 * f;
-  for (int k = 0; k < 9; ++k) CHECK(g.accel[static_cast<std::size_t>(k)] == doctest::Approx(((k + 1) * 1000 * f - mean) * 0.01));
+  for (int k = 0; k < 9; ++k)
+    CHECK(g.accel[static_cast<std::size_t>(k)] ==
+          doctest::Approx(((k + 1) * 1000 * f - mean) * 0.01));
   CHECK(g.time[8] == doctest::Approx(0.08));
   using edem_test::expect_error;
   expect_error<eio::ground_motion_error>(
@@ -108,12 +112,14 @@ TEST_CASE("ground motion K-NET reader applies scale factor and removes mean") {
       {"k2.NS", "Scale Factor"});
   expect_error<eio::ground_motion_error>(
       [] {
-        (void)eio::read_knet(write_file("k3.NS", "Sampling Freq(Hz) 100Hz\nScale Factor 3920/6182761\n1 2\n"));
+        (void)eio::read_knet(
+            write_file("k3.NS", "Sampling Freq(Hz) 100Hz\nScale Factor 3920/6182761\n1 2\n"));
       },
       {"k3.NS:2", "(gal)/"});
   expect_error<eio::ground_motion_error>(
       [] {
-        (void)eio::read_knet(write_file("k4.NS", "Sampling Freq(Hz) 100Hz\nScale Factor 3920(gal)/1\n1 2 x3\n"));
+        (void)eio::read_knet(
+            write_file("k4.NS", "Sampling Freq(Hz) 100Hz\nScale Factor 3920(gal)/1\n1 2 x3\n"));
       },
       {"k4.NS:3", "'x3'"});
   expect_error<std::invalid_argument>(
@@ -151,7 +157,10 @@ TEST_CASE("ground motion JMA CSV reader three components and unit") {
       [] { (void)eio::read_jma_csv(write_file("j3.csv", "NS,EW,UD\n1,2,3\n4,5,6\n")); },
       {"j3.csv", "SAMPLING RATE"});
   expect_error<eio::ground_motion_error>(
-      [] { (void)eio::read_jma_csv(write_file("j4.csv", "SAMPLING RATE= 100Hz\nUNIT = furlong\n1,2,3\n4,5,6\n")); },
+      [] {
+        (void)eio::read_jma_csv(
+            write_file("j4.csv", "SAMPLING RATE= 100Hz\nUNIT = furlong\n1,2,3\n4,5,6\n"));
+      },
       {"j4.csv:2", "UNIT = gal"});
 }
 
@@ -187,8 +196,10 @@ TEST_CASE("ground motion plain reader header separators and errors") {
       {"p7.txt:1", "3 fields"});
   expect_error<std::invalid_argument>(
       [] { (void)eio::read_ground_motion("p.txt", eio::record_format::plain); }, {"explicit unit"});
-  expect_error<std::invalid_argument>([] { (void)eio::parse_record_format("xls"); }, {"'xls'", "at2"});
-  expect_error<std::invalid_argument>([] { (void)ld::parse_accel_unit("ft/s2"); }, {"'ft/s2'", "gal"});
+  expect_error<std::invalid_argument>([] { (void)eio::parse_record_format("xls"); },
+                                      {"'xls'", "at2"});
+  expect_error<std::invalid_argument>([] { (void)ld::parse_accel_unit("ft/s2"); },
+                                      {"'ft/s2'", "gal"});
   CHECK(ld::parse_accel_unit("GAL") == ld::accel_unit::gal);
 }
 
@@ -213,11 +224,18 @@ TEST_CASE("ground motion interpolation scaling and synthetic records") {
   CHECK(f(0.05)[1] == 0.0);
   using edem_test::expect_error;
   expect_error<std::invalid_argument>(
-      [] { (void)ld::scaled_to_pga(ld::uniform_record("z", 0.1, {0.0, 0.0}), 1.0); }, {"PGA", "> 0"});
+      [] {
+        (void)ld::scaled_to_pga(ld::uniform_record("z", 0.1, {0.0, 0.0}), 1.0);
+      },
+      {"PGA", "> 0"});
   expect_error<std::invalid_argument>(
-      [] { ld::validate(ld::ground_motion{"bad", {0.0, 0.0}, {1.0, 2.0}}); }, {"time[1]", "> time[0]"});
+      [] {
+        ld::validate(ld::ground_motion{"bad", {0.0, 0.0}, {1.0, 2.0}});
+      },
+      {"time[1]", "> time[0]"});
   // ground displacement of a constant acceleration a: a t^2 / 2 exactly
-  const auto k = ld::ground_displacement(ld::uniform_record("c", 0.01, std::vector<double>(101, 2.0)));
+  const auto k =
+      ld::ground_displacement(ld::uniform_record("c", 0.01, std::vector<double>(101, 2.0)));
   CHECK(k.displacement.back() == doctest::Approx(1.0).epsilon(1e-12));
   CHECK(k.velocity.back() == doctest::Approx(2.0).epsilon(1e-12));
 
@@ -237,5 +255,6 @@ TEST_CASE("ground motion interpolation scaling and synthetic records") {
   double mean = 0;
   for (const double a : n1.accel) mean += a;
   CHECK(std::abs(mean / static_cast<double>(n1.accel.size())) < 0.1);
-  expect_error<std::invalid_argument>([] { (void)ld::sine(1.0, 0.05, 1.0, 0.01); }, {"period / 10"});
+  expect_error<std::invalid_argument>([] { (void)ld::sine(1.0, 0.05, 1.0, 0.01); },
+                                      {"period / 10"});
 }

@@ -43,7 +43,8 @@ TEST_CASE("loading protocol Japanese reversed cyclic table") {
   CHECK(u.cycles().back().push);
   CHECK(u.duration() == doctest::Approx(total_duration(p)).epsilon(1e-12));
   // by hand: 12 * H * (1/450 + ... + 1/50) / rate + H / 15 / rate
-  const double sum = 1.0 / 450 + 1.0 / 300 + 1.0 / 200 + 1.0 / 150 + 1.0 / 100 + 1.0 / 75 + 1.0 / 50;
+  const double sum =
+      1.0 / 450 + 1.0 / 300 + 1.0 / 200 + 1.0 / 150 + 1.0 / 100 + 1.0 / 75 + 1.0 / 50;
   CHECK(u.duration() == doctest::Approx((12 * H * sum + H / 15) / rate).epsilon(1e-12));
   CHECK(u.max_amplitude() == doctest::Approx(H / 15));
   CHECK(u(1e9) == doctest::Approx(H / 15));
@@ -69,11 +70,10 @@ TEST_CASE("loading protocol ISO 16670 and CUREE tables") {
   const double D = 0.04;
   const auto cu = ld::curee_basic(D, 0.002);
   // (multiple, cycles): initiation, then primary 1 + trailing at 0.75 x primary
-  const double ref[][2] = {{0.05, 6},   {0.075, 1}, {0.05625, 6}, {0.1, 1}, {0.075, 6},
-                           {0.2, 1},    {0.15, 3},  {0.3, 1},     {0.225, 3}, {0.4, 1},
-                           {0.3, 2},    {0.7, 1},   {0.525, 2},   {1.0, 1},  {0.75, 2},
-                           {1.5, 1},    {1.125, 2}, {2.0, 1},     {1.5, 2},  {2.5, 1},
-                           {1.875, 2}};
+  const double ref[][2] = {{0.05, 6},  {0.075, 1}, {0.05625, 6}, {0.1, 1}, {0.075, 6}, {0.2, 1},
+                           {0.15, 3},  {0.3, 1},   {0.225, 3},   {0.4, 1}, {0.3, 2},   {0.7, 1},
+                           {0.525, 2}, {1.0, 1},   {0.75, 2},    {1.5, 1}, {1.125, 2}, {2.0, 1},
+                           {1.5, 2},   {2.5, 1},   {1.875, 2}};
   REQUIRE(cu.steps.size() == 21);
   for (std::size_t k = 0; k < 21; ++k) {
     CHECK(cu.steps[k].amplitude == doctest::Approx(ref[k][0] * D).epsilon(1e-14));
@@ -118,14 +118,22 @@ TEST_CASE("loading protocol validation messages") {
   expect_error<std::invalid_argument>([] { ld::japanese_reversed_cyclic(0, 0.01); },
                                       {"wall height", "expected"});
   expect_error<std::invalid_argument>(
-      [] { ld::cyclic_history(ld::protocol{"x", {{0.01, 0}}, 0.01, 0}); },
+      [] {
+        ld::cyclic_history(ld::protocol{"x", {{0.01, 0}}, 0.01, 0});
+      },
       {"step 0 cycle count", "[1, 10000]"});
   expect_error<std::invalid_argument>(
-      [] { ld::cyclic_history(ld::protocol{"x", {{std::nan(""), 1}}, 0.01, 0}); },
+      [] {
+        ld::cyclic_history(ld::protocol{"x", {{std::nan(""), 1}}, 0.01, 0});
+      },
       {"step 0 amplitude", "nan"});
-  expect_error<std::invalid_argument>([] { ld::cyclic_history(ld::protocol{"x", {}, 0.01, 0}); },
-                                      {"at least one cycle"});
-  expect_error<std::invalid_argument>([] { ld::iso16670(0.05, 0.01, 10); }, {"ISO 16670", "[20, 1000]"});
+  expect_error<std::invalid_argument>(
+      [] {
+        ld::cyclic_history(ld::protocol{"x", {}, 0.01, 0});
+      },
+      {"at least one cycle"});
+  expect_error<std::invalid_argument>([] { ld::iso16670(0.05, 0.01, 10); },
+                                      {"ISO 16670", "[20, 1000]"});
   expect_error<std::invalid_argument>([] { ld::curee_basic(0.05, 0.01, 0.01); }, {"CUREE"});
 }
 
@@ -223,11 +231,13 @@ TEST_CASE("cyclic envelope repeat tolerance and validation") {
   CHECK(e2.positive.displacement.size() == 3);
   CHECK(e2.positive.load.back() == doctest::Approx(3));
   using edem_test::expect_error;
-  expect_error<std::invalid_argument>(
-      [&] { (void)edem::first_cycle_envelope(d, P, {1.5}); }, {"repeat_tolerance", "[0, 1)"});
+  expect_error<std::invalid_argument>([&] { (void)edem::first_cycle_envelope(d, P, {1.5}); },
+                                      {"repeat_tolerance", "[0, 1)"});
   const std::vector<double> bad{0, std::nan("")};
   expect_error<std::invalid_argument>(
-      [&] { (void)edem::first_cycle_envelope(bad, std::vector<double>{0, 1}); },
+      [&] {
+        (void)edem::first_cycle_envelope(bad, std::vector<double>{0, 1});
+      },
       {"displacement[1]", "finite"});
 }
 
@@ -254,6 +264,6 @@ TEST_CASE("cyclic energy per loop equals the parallelogram area") {
   // the first half-sample interpolation
   CHECK(edem::work_between(t, W, 0, 25) == doctest::Approx(-Py * dy / 2).epsilon(1e-12));
   CHECK(edem::work_between(t, W, 0, 0.5) == doctest::Approx(0.5 * W[1]));
-  edem_test::expect_error<std::invalid_argument>(
-      [&] { (void)edem::work_between(t, W, 2, 1); }, {"t0 <= t1"});
+  edem_test::expect_error<std::invalid_argument>([&] { (void)edem::work_between(t, W, 2, 1); },
+                                                 {"t0 <= t1"});
 }

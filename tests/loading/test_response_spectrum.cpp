@@ -7,8 +7,8 @@
 #include <edem/loading/ground_motion.hpp>
 #include <edem/loading/synthetic.hpp>
 
-#include "sdof_reference.hpp"
 #include "../support/expect_error.hpp"
+#include "sdof_reference.hpp"
 
 #include <doctest/doctest.h>
 
@@ -46,7 +46,8 @@ TEST_CASE("response spectrum of a sine record matches the closed-form peak") {
   for (std::size_t k = 1; k < sp.size(); ++k) {
     const double w = 2 * pi / periods[k];
     double peak = 0;
-    for (double t = 0; t <= 8.0; t += 2e-5) peak = std::max(peak, std::abs(edem_sdof::sine(w, z, A, W, t)));
+    for (double t = 0; t <= 8.0; t += 2e-5)
+      peak = std::max(peak, std::abs(edem_sdof::sine(w, z, A, W, t)));
     CAPTURE(periods[k]);
     CHECK(sp[k].D == doctest::Approx(peak).epsilon(1e-3));
     CHECK(sp[k].PSA == doctest::Approx(w * w * peak).epsilon(1e-3));
@@ -61,9 +62,12 @@ TEST_CASE("response spectrum input validation") {
   const auto g = ld::uniform_record("r", 0.01, {0.0, 1.0, 0.0});
   using edem_test::expect_error;
   expect_error<std::invalid_argument>(
-      [&] { (void)edem::response_spectrum(g, std::vector<double>{-1.0}, 0.05); }, {"period[0]", "-1"});
+      [&] { (void)edem::response_spectrum(g, std::vector<double>{-1.0}, 0.05); },
+      {"period[0]", "-1"});
   expect_error<std::invalid_argument>(
-      [&] { (void)edem::response_spectrum(g, std::vector<double>{1.0, std::nan("")}, 0.05); },
+      [&] {
+        (void)edem::response_spectrum(g, std::vector<double>{1.0, std::nan("")}, 0.05);
+      },
       {"period[1]"});
   expect_error<std::invalid_argument>(
       [&] { (void)edem::response_spectrum(g, std::vector<double>{1.0}, 1.0); }, {"zeta", "[0, 1)"});

@@ -33,7 +33,8 @@ namespace {
 namespace ld = edem::loading;
 using edem_sdof::pi;
 using axial_spring = edem::spring<edem::axial, edem::linear>;
-using sdof_model = edem::model<double, 2, edem::particle_viscous, edem::central_difference, axial_spring>;
+using sdof_model =
+    edem::model<double, 2, edem::particle_viscous, edem::central_difference, axial_spring>;
 
 struct model_run {
   std::vector<double> t, u;
@@ -122,7 +123,8 @@ TEST_CASE("SDOF model under base sine matches the closed-form steady state and t
     const double ss = edem_sdof::sine_steady_amplitude(w, h, A, W);
     // transient peak from the closed form on a fine grid
     double peak = 0;
-    for (double t = 0; t <= t_end; t += 1e-4) peak = std::max(peak, std::abs(edem_sdof::sine(w, h, A, W, t)));
+    for (double t = 0; t <= t_end; t += 1e-4)
+      peak = std::max(peak, std::abs(edem_sdof::sine(w, h, A, W, t)));
     CAPTURE(r);
     CAPTURE(late / ss - 1);
     CAPTURE(run.peak / peak - 1);

@@ -13,10 +13,10 @@
 namespace odr_test {
 
 struct result {
-  std::vector<double> x;     ///< positions after the run
-  std::string model_type;    ///< typeid name of the model type this unit instantiated
-  bool openmp = false;       ///< whether this unit was compiled with OpenMP
-  int step_threads = 0;      ///< threads requested
+  std::vector<double> x;   ///< positions after the run
+  std::string model_type;  ///< typeid name of the model type this unit instantiated
+  bool openmp = false;     ///< whether this unit was compiled with OpenMP
+  int step_threads = 0;    ///< threads requested
 };
 
 result run_with_openmp();  // odr_omp.cpp, compiled with -fopenmp

@@ -8,8 +8,8 @@
 namespace {
 using normal = edem::spring<edem::axial, edem::linear>;
 using rotational = edem::spring<edem::angular, edem::linear>;
-using lattice = edem::model<double, 2, edem::mass_proportional, edem::central_difference,
-                            normal, rotational>;
+using lattice =
+    edem::model<double, 2, edem::mass_proportional, edem::central_difference, normal, rotational>;
 }  // namespace
 
 namespace odr_test {

@@ -31,7 +31,8 @@ bool same_bits(const V& a, const V& b) {
 }
 
 template <class Model>
-void build(Model& m, int n, edem::specimens::spring_order order = edem::specimens::spring_order::as_built) {
+void build(Model& m, int n,
+           edem::specimens::spring_order order = edem::specimens::spring_order::as_built) {
   edem::specimens::build_benchmark_lattice(m, n, 42, order);
 }
 
@@ -127,8 +128,7 @@ TEST_CASE("scatter assembly: angle springs spanning three threads' parts") {
           if (i + d < 256)
             m->add<lattice_axial>({id(i, j), id(i + d, j)}, {100.0 / d}, {double(d)});
     for (int j = 0; j + 1 < 3; ++j)
-      for (int i = 0; i < 256; ++i)
-        m->add<lattice_axial>({id(i, j), id(i, j + 1)}, {100.0}, {1.0});
+      for (int i = 0; i < 256; ++i) m->add<lattice_axial>({id(i, j), id(i, j + 1)}, {100.0}, {1.0});
     for (int j = 0; j < 3; ++j)
       for (int i = 1; i + 1 < 256; ++i)
         m->add<lattice_angular>({id(i - 1, j), id(i, j), id(i + 1, j)}, {10.0}, straight);
@@ -283,8 +283,8 @@ TEST_CASE("kernel variants compute the default's forces to within rounding") {
   // displace every particle so that every spring carries force
   auto perturb = [](auto& m) {
     for (std::size_t r = 0; r < m.particles().x.size(); ++r)
-      m.particles().x[r] += static_cast<typename std::decay_t<decltype(m)>::scalar>(
-          0.01 * std::sin(1.7 * double(r)));
+      m.particles().x[r] +=
+          static_cast<typename std::decay_t<decltype(m)>::scalar>(0.01 * std::sin(1.7 * double(r)));
   };
   perturb(base);
   base.evaluate_forces();
@@ -306,7 +306,8 @@ TEST_CASE("kernel variants compute the default's forces to within rounding") {
     CHECK(relative_force_difference(base, m) < 1e-13);
   }
   SUBCASE("sorted and shuffled spring order") {
-    for (auto order : {edem::specimens::spring_order::sorted, edem::specimens::spring_order::shuffled}) {
+    for (auto order :
+         {edem::specimens::spring_order::sorted, edem::specimens::spring_order::shuffled}) {
       lattice<double> m(0.002, {0.001});
       build(m, n, order);
       perturb(m);
@@ -334,7 +335,8 @@ TEST_CASE("kernel variants compute the default's forces to within rounding") {
 TEST_CASE("breaking joints: buffered and scatter assemblies give the same fractures, bit for bit") {
   using nail = edem::spring<edem::slip, edem::trilinear>;
   using clamp = edem::spring<edem::axial, edem::pentalinear>;
-  using joints = edem::model<double, 2, edem::particle_viscous, edem::central_difference, nail, clamp>;
+  using joints =
+      edem::model<double, 2, edem::particle_viscous, edem::central_difference, nail, clamp>;
   const double dt = 1.0 / 4096.0;
   const int pairs = 12;
   auto make = [&](edem::assembly a) {
@@ -376,7 +378,8 @@ TEST_CASE("breaking joints: buffered and scatter assemblies give the same fractu
     CHECK(a.force_before != 0.0);
     // the forces of step k are evaluated at t = k dt (central difference); the ramp then
     // stands at u = rate t, the first such u >= D3 breaks the joint
-    const int j = a.store == 0 ? 2 * static_cast<int>(a.spring) : 2 * static_cast<int>(a.spring) + 1;
+    const int j =
+        a.store == 0 ? 2 * static_cast<int>(a.spring) : 2 * static_cast<int>(a.spring) + 1;
     const double rate = 0.02 + 0.004 * j;
     const double D3 = a.store == 0 ? 0.016 + 0.001 * j : edem::paper::c120<double>().d3;
     CHECK(rate * a.time >= D3 * (1 - 1e-12));

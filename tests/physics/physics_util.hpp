@@ -14,8 +14,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -33,16 +33,15 @@ class splitmix {
     return z ^ (z >> 31);
   }
   /// Uniform in [-1, 1).
-  double symmetric() {
-    return static_cast<double>(next() >> 11) * 0x1.0p-52 - 1.0;
-  }
+  double symmetric() { return static_cast<double>(next() >> 11) * 0x1.0p-52 - 1.0; }
 
  private:
   std::uint64_t m_state;
 };
 
 /// Flat indices (particle * D + k) of the unconstrained coordinates: all except `fixed`.
-inline std::vector<std::size_t> free_dofs(std::size_t n_dofs, const std::vector<std::size_t>& fixed) {
+inline std::vector<std::size_t> free_dofs(std::size_t n_dofs,
+                                          const std::vector<std::size_t>& fixed) {
   std::vector<std::uint8_t> is_fixed(n_dofs, 0);
   for (std::size_t r : fixed) is_fixed[r] = 1;
   std::vector<std::size_t> out;
@@ -87,7 +86,8 @@ template <class Model>
 Eigen::VectorXd dof_masses(const Model& m, const std::vector<std::size_t>& dofs) {
   Eigen::VectorXd out(static_cast<Eigen::Index>(dofs.size()));
   for (std::size_t r = 0; r < dofs.size(); ++r)
-    out[static_cast<Eigen::Index>(r)] = m.particles().mass[dofs[r] / static_cast<std::size_t>(Model::dim)];
+    out[static_cast<Eigen::Index>(r)] =
+        m.particles().mass[dofs[r] / static_cast<std::size_t>(Model::dim)];
   return out;
 }
 

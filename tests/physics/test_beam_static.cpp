@@ -47,17 +47,17 @@
 
 #include <doctest/doctest.h>
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
 namespace {
 
-using beam_model = edem::model<double, 2, edem::particle_viscous, edem::central_difference,
-                               edem::spring<edem::axial, edem::linear>,
-                               edem::spring<edem::angular, edem::linear>>;
+using beam_model =
+    edem::model<double, 2, edem::particle_viscous, edem::central_difference,
+                edem::spring<edem::axial, edem::linear>, edem::spring<edem::angular, edem::linear>>;
 using normal = edem::spring<edem::axial, edem::linear>;
 using rotational = edem::spring<edem::angular, edem::linear>;
 using edem::index_t;
@@ -71,7 +71,7 @@ constexpr double discrete_tol = 1e-4;  // relative, vs the exact discrete deflec
 struct relaxation {
   double deflection;  ///< m, downward deflection under the load
   std::uint64_t steps;
-  double residual;  ///< max |F| / P on the free coordinates at the end
+  double residual;   ///< max |F| / P on the free coordinates at the end
   double tolerance;  ///< residual / P required, (a) above
 };
 
@@ -89,7 +89,8 @@ relaxation relax(beam_model& m, const std::vector<std::size_t>& fixed_dofs, inde
 
   const auto free = edem_physics::free_dofs(m.particles().x.size(), fixed_dofs);
   const double k_axial = m.springs<normal>().params[0].k;
-  relaxation out{0.0, 0, 0.0, std::max(residual_rel, 64.0 * edem_physics::eps * k_axial * span / P)};
+  relaxation out{0.0, 0, 0.0,
+                 std::max(residual_rel, 64.0 * edem_physics::eps * k_axial * span / P)};
   constexpr std::uint64_t chunk = 200, max_steps = 400000;
   while (out.steps < max_steps) {
     m.run(chunk);
@@ -104,12 +105,15 @@ relaxation relax(beam_model& m, const std::vector<std::size_t>& fixed_dofs, inde
   return out;
 }
 
-std::size_t dof(index_t i, int k) { return 2 * static_cast<std::size_t>(i) + static_cast<std::size_t>(k); }
+std::size_t dof(index_t i, int k) {
+  return 2 * static_cast<std::size_t>(i) + static_cast<std::size_t>(k);
+}
 
 relaxation simply_supported(int n, double P) {
   const double L = span / n;
   beam_model m(1.0, {1.0});
-  for (int i = 0; i <= n; ++i) m.add_particle({i * L, 0.0}, rho * A * L * (i == 0 || i == n ? 0.5 : 1.0));
+  for (int i = 0; i <= n; ++i)
+    m.add_particle({i * L, 0.0}, rho * A * L * (i == 0 || i == n ? 0.5 : 1.0));
   for (int i = 0; i < n; ++i) m.add<normal>({i, i + 1}, {E * A / L});
   for (int i = 1; i < n; ++i) m.add<rotational>({i - 1, i, i + 1}, {E * I / L});
   m.fix(0);     // pin
@@ -124,7 +128,8 @@ relaxation simply_supported(int n, double P) {
 relaxation cantilever(int n, double P, double clamp_factor) {
   const double L = span / n;
   beam_model m(1.0, {1.0});
-  for (int i = 0; i <= n; ++i) m.add_particle({i * L, 0.0}, rho * A * L * (i == 0 || i == n ? 0.5 : 1.0));
+  for (int i = 0; i <= n; ++i)
+    m.add_particle({i * L, 0.0}, rho * A * L * (i == 0 || i == n ? 0.5 : 1.0));
   const index_t ghost = m.add_particle({-L, 0.0}, rho * A * L);
   for (int i = 0; i < n; ++i) m.add<normal>({i, i + 1}, {E * A / L});
   for (int i = 1; i < n; ++i) m.add<rotational>({i - 1, i, i + 1}, {E * I / L});
@@ -170,7 +175,8 @@ TEST_CASE("physics: simply supported chain converges to P l^3/(48 E I) like 2/n^
   }
 }
 
-TEST_CASE("physics: cantilever with a half-cell clamp spring converges to P l^3/(3 E I) like 1/(2 n^2)") {
+TEST_CASE(
+    "physics: cantilever with a half-cell clamp spring converges to P l^3/(3 E I) like 1/(2 n^2)") {
   constexpr double P = 100.0;  // N (small, see (b): keeps the rotations ~ 1e-3 rad)
   const double eb = P * span * span * span / (3.0 * E * I);
   const std::array<int, 3> ns = {10, 20, 40};
@@ -183,8 +189,9 @@ TEST_CASE("physics: cantilever with a half-cell clamp spring converges to P l^3/
     const relaxation r = cantilever(n, P, 2.0);
     err[j] = (r.deflection - eb) / eb;
     MESSAGE("cantilever n = " << n << ": tip " << r.deflection * 1e3 << " mm after " << r.steps
-                              << " steps (residual " << r.residual << " P); vs Euler-Bernoulli " << 100.0 * err[j]
-                              << " %; vs discrete " << (r.deflection - discrete) / discrete);
+                              << " steps (residual " << r.residual << " P); vs Euler-Bernoulli "
+                              << 100.0 * err[j] << " %; vs discrete "
+                              << (r.deflection - discrete) / discrete);
     REQUIRE(r.residual < r.tolerance);
     CHECK(std::abs(r.deflection - discrete) <= discrete_tol * discrete);
   }
@@ -199,7 +206,9 @@ TEST_CASE("physics: cantilever with a half-cell clamp spring converges to P l^3/
   }
 }
 
-TEST_CASE("physics: cantilever with a full-cell clamp spring matches its own (first-order) discrete solution") {
+TEST_CASE(
+    "physics: cantilever with a full-cell clamp spring matches its own (first-order) discrete "
+    "solution") {
   constexpr double P = 100.0;
   constexpr int n = 20;
   const double L = span / n;

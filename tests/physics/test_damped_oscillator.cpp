@@ -71,7 +71,8 @@ double simulate(std::uint64_t n_steps, start how, double* damping_coefficient = 
     m.particles().v[2] = v0;  // velocity Verlet stores v(0)
   }
   m.run(n_steps);
-  if (damping_coefficient) *damping_coefficient = m.particles().damping[static_cast<std::size_t>(i)];
+  if (damping_coefficient)
+    *damping_coefficient = m.particles().damping[static_cast<std::size_t>(i)];
   CHECK(m.time() == doctest::Approx(T).epsilon(1e-12));
   return m.particles().x[2] - L0;
 }
@@ -82,7 +83,8 @@ std::array<double, 3> observed_orders(start how, std::array<double, 4>& errors) 
   for (std::size_t j = 0; j < steps.size(); ++j)
     errors[j] = std::abs(simulate<Integrator>(steps[j], how) - exact_u(T));
   std::array<double, 3> order{};
-  for (std::size_t j = 0; j + 1 < steps.size(); ++j) order[j] = std::log2(errors[j] / errors[j + 1]);
+  for (std::size_t j = 0; j + 1 < steps.size(); ++j)
+    order[j] = std::log2(errors[j] / errors[j + 1]);
   return order;
 }
 
@@ -96,13 +98,14 @@ TEST_CASE("physics: particle viscous coefficient of a single oscillator is 2 h s
   CHECK(C / (2.0 * std::sqrt(mass * stiff)) == doctest::Approx(zeta).epsilon(1e-14));
 }
 
-TEST_CASE("physics: damped oscillator, central difference is second order with v(-1/2) = v0 - dt/2 a0") {
+TEST_CASE(
+    "physics: damped oscillator, central difference is second order with v(-1/2) = v0 - dt/2 a0") {
   std::array<double, 4> e{};
   const auto order = observed_orders<edem::central_difference>(start::consistent, e);
-  MESSAGE("central difference errors at dt, dt/2, dt/4, dt/8: " << e[0] << " " << e[1] << " " << e[2]
-                                                                << " " << e[3]);
-  MESSAGE("error ratios " << e[0] / e[1] << " " << e[1] / e[2] << " " << e[2] / e[3]
-                          << "; orders " << order[0] << " " << order[1] << " " << order[2]);
+  MESSAGE("central difference errors at dt, dt/2, dt/4, dt/8: " << e[0] << " " << e[1] << " "
+                                                                << e[2] << " " << e[3]);
+  MESSAGE("error ratios " << e[0] / e[1] << " " << e[1] / e[2] << " " << e[2] / e[3] << "; orders "
+                          << order[0] << " " << order[1] << " " << order[2]);
   for (double q : order) {
     CHECK(q >= 1.9);
     CHECK(q <= 2.1);
@@ -112,15 +115,17 @@ TEST_CASE("physics: damped oscillator, central difference is second order with v
   // solution. The damped scheme adds an amplitude error that is O(zeta) of that (zeta = 0.1)
   // and the remainder is O((w dt)^2) of it: a factor 2 covers both.
   const double wd = omega * std::sqrt(1.0 - zeta * zeta);
-  const double envelope = std::exp(-zeta * omega * T) *
-                          std::hypot(u0, (v0 + zeta * omega * u0) / wd);
+  const double envelope =
+      std::exp(-zeta * omega * T) * std::hypot(u0, (v0 + zeta * omega * u0) / wd);
   const double w_dt = omega * T / 1600.0;
   const double phase_estimate = envelope * (omega * T) * w_dt * w_dt / 24.0;
-  MESSAGE("finest error " << e[3] << " = " << e[3] / phase_estimate << " x the phase-error estimate");
+  MESSAGE("finest error " << e[3] << " = " << e[3] / phase_estimate
+                          << " x the phase-error estimate");
   CHECK(e[3] <= 2.0 * phase_estimate);
 }
 
-TEST_CASE("physics: damped oscillator, central difference started with v(-1/2) = v0 is first order") {
+TEST_CASE(
+    "physics: damped oscillator, central difference started with v(-1/2) = v0 is first order") {
   // The counter-example of the comment in simulate(): the same run from the naive start.
   // e = a dt + b dt^2 gives log2 ratio = 1 + O(w dt) ~ 1 +- 0.1 for w dt <= 0.08.
   std::array<double, 4> e{};
@@ -137,8 +142,8 @@ TEST_CASE("physics: damped oscillator, velocity Verlet (v(0) given) is second or
   const auto order = observed_orders<edem::velocity_verlet>(start::consistent, e);
   MESSAGE("velocity Verlet errors at dt, dt/2, dt/4, dt/8: " << e[0] << " " << e[1] << " " << e[2]
                                                              << " " << e[3]);
-  MESSAGE("error ratios " << e[0] / e[1] << " " << e[1] / e[2] << " " << e[2] / e[3]
-                          << "; orders " << order[0] << " " << order[1] << " " << order[2]);
+  MESSAGE("error ratios " << e[0] / e[1] << " " << e[1] / e[2] << " " << e[2] / e[3] << "; orders "
+                          << order[0] << " " << order[1] << " " << order[2]);
   for (double q : order) {
     CHECK(q >= 1.9);
     CHECK(q <= 2.1);

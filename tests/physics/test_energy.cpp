@@ -53,10 +53,11 @@ TEST_CASE("physics: undamped linear chain, leapfrog energy bounded by (w dt)^2/4
   // Non-uniform masses and stiffnesses, so that the modes are not the textbook sines.
   std::vector<double> mass(n_particles), k(n_springs), pos(n_particles);
   for (int i = 0; i < n_particles; ++i) {
-    mass[static_cast<std::size_t>(i)] = 1.0 + 0.25 * (i % 3);       // kg
-    pos[static_cast<std::size_t>(i)] = 1.0 * i + 0.1 * (i % 2);     // m
+    mass[static_cast<std::size_t>(i)] = 1.0 + 0.25 * (i % 3);    // kg
+    pos[static_cast<std::size_t>(i)] = 1.0 * i + 0.1 * (i % 2);  // m
   }
-  for (int s = 0; s < n_springs; ++s) k[static_cast<std::size_t>(s)] = 100.0 * (1.0 + 0.2 * s);  // N/m
+  for (int s = 0; s < n_springs; ++s)
+    k[static_cast<std::size_t>(s)] = 100.0 * (1.0 + 0.2 * s);  // N/m
 
   // Hand-assembled K on the x coordinates of the free particles 1..8 (springs s joins
   // particles s and s+1); exact omega_max from Eigen.
@@ -78,7 +79,8 @@ TEST_CASE("physics: undamped linear chain, leapfrog energy bounded by (w dt)^2/4
   chain_model m(dt);
   for (int i = 0; i < n_particles; ++i)
     m.add_particle({pos[static_cast<std::size_t>(i)], 0.0}, mass[static_cast<std::size_t>(i)]);
-  for (int s = 0; s < n_springs; ++s) m.add<axial_spring>({s, s + 1}, {k[static_cast<std::size_t>(s)]});
+  for (int s = 0; s < n_springs; ++s)
+    m.add<axial_spring>({s, s + 1}, {k[static_cast<std::size_t>(s)]});
   m.fix(0);
   m.fix(n_particles - 1);
   for (int i = 1; i < n_particles - 1; ++i) m.fix(i, 1);
@@ -96,8 +98,8 @@ TEST_CASE("physics: undamped linear chain, leapfrog energy bounded by (w dt)^2/4
   std::vector<double> E(n_steps), Q(n_steps);
   for (std::uint64_t n = 0; n < n_steps; ++n) {
     const double U = m.spring_energy();  // U(x(n))
-    v_minus = p.v;                      // v(n-1/2)
-    m.step();                           // -> x(n+1), v(n+1/2)
+    v_minus = p.v;                       // v(n-1/2)
+    m.step();                            // -> x(n+1), v(n+1/2)
     double ke_avg = 0.0, ke_q = 0.0;
     for (std::size_t r = 0; r < n_dofs; ++r) {
       const double mr = p.mass[r / 2];
@@ -130,7 +132,7 @@ TEST_CASE("physics: undamped linear chain, leapfrog energy bounded by (w dt)^2/4
   MESSAGE("omega_max dt = " << omega_max * dt << ", bound c/(1-c) = " << bound
                             << ", (w dt)^2/4 = " << c_max);
   MESSAGE("max |E(n)-E(0)|/E(0) over 1e5 steps = " << max_dev << " (" << max_dev / c_max
-                                                 << " of (w dt)^2/4)");
+                                                   << " of (w dt)^2/4)");
   MESSAGE("mean(E) last 1000 vs first 1000 steps: " << secular
                                                     << "; modified energy Q drift: " << max_q_dev);
 
@@ -144,7 +146,8 @@ TEST_CASE("physics: undamped linear chain, leapfrog energy bounded by (w dt)^2/4
   CHECK(max_dev > 1e-3 * c_max);
 }
 
-TEST_CASE("physics: leapfrog energy deviation reaches exactly (w dt)^2/4 from rest in the top mode") {
+TEST_CASE(
+    "physics: leapfrog energy deviation reaches exactly (w dt)^2/4 from rest in the top mode") {
   // Sharpness of the bound above: start in the highest mode with v(0) = 0, i.e.
   // v(-1/2) = v(0) - dt/2 a(0) = +dt/2 M^-1 K u0. Then E(0) = U(0) (all potential), and
   // E(n) - E(0) = c (U(n) - U(0)) in [-c E(0), 0], reaching -c E(0) when the mode passes
@@ -170,7 +173,8 @@ TEST_CASE("physics: leapfrog energy deviation reaches exactly (w dt)^2/4 from re
   const double c = 0.01;  // (w dt)^2 / 4
 
   chain_model m(dt);
-  for (int i = 0; i < n_particles; ++i) m.add_particle({1.0 * i, 0.0}, i == 0 || i == n_particles - 1 ? 1.0 : M[i - 1]);
+  for (int i = 0; i < n_particles; ++i)
+    m.add_particle({1.0 * i, 0.0}, i == 0 || i == n_particles - 1 ? 1.0 : M[i - 1]);
   for (int i = 0; i + 1 < n_particles; ++i) m.add<axial_spring>({i, i + 1}, {k});
   m.fix(0);
   m.fix(n_particles - 1);

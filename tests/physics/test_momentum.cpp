@@ -101,8 +101,10 @@ TEST_CASE("physics: free-floating 2-D lattice conserves linear and angular momen
         m.add<axial_spring>({id(i, j), id(i + 1, j + 1)}, {0.5e4});
         m.add<axial_spring>({id(i + 1, j), id(i, j + 1)}, {0.5e4});
       }
-      if (i > 0 && i + 1 < nx) m.add<angular_spring>({id(i - 1, j), id(i, j), id(i + 1, j)}, {2.0e3});
-      if (j > 0 && j + 1 < ny) m.add<angular_spring>({id(i, j - 1), id(i, j), id(i, j + 1)}, {2.0e3});
+      if (i > 0 && i + 1 < nx)
+        m.add<angular_spring>({id(i - 1, j), id(i, j), id(i + 1, j)}, {2.0e3});
+      if (j > 0 && j + 1 < ny)
+        m.add<angular_spring>({id(i, j - 1), id(i, j), id(i, j + 1)}, {2.0e3});
     }
   m.set_dt(0.5 * m.stable_dt());
 

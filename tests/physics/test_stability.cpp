@@ -56,7 +56,9 @@ using model = edem::model<double, 2, edem::no_damping, edem::central_difference,
                           angular_spring>;
 using edem::index_t;
 
-std::size_t dof(index_t i, int k) { return 2 * static_cast<std::size_t>(i) + static_cast<std::size_t>(k); }
+std::size_t dof(index_t i, int k) {
+  return 2 * static_cast<std::size_t>(i) + static_cast<std::size_t>(k);
+}
 
 struct system_case {
   const char* name;
@@ -68,29 +70,31 @@ struct system_case {
 std::vector<system_case> systems() {
   std::vector<system_case> out;
   // (a) two free particles, unequal masses, one spring at 30 degrees
-  out.push_back({"2-particle spring",
-                 [] {
-                   model m(1e-6);
-                   m.add_particle({0.0, 0.0}, 1.0);
-                   m.add_particle({std::cos(0.5235987755982988), std::sin(0.5235987755982988)}, 3.0);
-                   m.add<axial_spring>({0, 1}, {1.0e4});
-                   return m;
-                 },
-                 {},
-                 false});
+  out.push_back(
+      {"2-particle spring",
+       [] {
+         model m(1e-6);
+         m.add_particle({0.0, 0.0}, 1.0);
+         m.add_particle({std::cos(0.5235987755982988), std::sin(0.5235987755982988)}, 3.0);
+         m.add<axial_spring>({0, 1}, {1.0e4});
+         return m;
+       },
+       {},
+       false});
   // (b) fixed-end chain along x, 4 free particles, varied masses and stiffnesses, y fixed
-  out.push_back({"chain",
-                 [] {
-                   model m(1e-6);
-                   for (int i = 0; i < 6; ++i) m.add_particle({1.0 * i, 0.0}, 1.0 + 0.5 * (i % 2));
-                   for (int s = 0; s < 5; ++s) m.add<axial_spring>({s, s + 1}, {1.0e4 * (1.0 + 0.1 * s)});
-                   m.fix(0);
-                   m.fix(5);
-                   for (int i = 1; i < 5; ++i) m.fix(i, 1);
-                   return m;
-                 },
-                 {dof(0, 0), dof(0, 1), dof(5, 0), dof(5, 1), dof(1, 1), dof(2, 1), dof(3, 1), dof(4, 1)},
-                 true});
+  out.push_back(
+      {"chain",
+       [] {
+         model m(1e-6);
+         for (int i = 0; i < 6; ++i) m.add_particle({1.0 * i, 0.0}, 1.0 + 0.5 * (i % 2));
+         for (int s = 0; s < 5; ++s) m.add<axial_spring>({s, s + 1}, {1.0e4 * (1.0 + 0.1 * s)});
+         m.fix(0);
+         m.fix(5);
+         for (int i = 1; i < 5; ++i) m.fix(i, 1);
+         return m;
+       },
+       {dof(0, 0), dof(0, 1), dof(5, 0), dof(5, 1), dof(1, 1), dof(2, 1), dof(3, 1), dof(4, 1)},
+       true});
   // (c) 2-D triangle of axial springs, pinned at 0, roller (y fixed) at 1
   out.push_back({"triangle",
                  [] {
@@ -131,7 +135,8 @@ double exact_omega(model& m, const std::vector<std::size_t>& fixed) {
 }
 
 /// M-norm of the displacement from `rest` on the free coordinates.
-double m_norm(const model& m, const std::vector<double>& rest, const std::vector<std::size_t>& free) {
+double m_norm(const model& m, const std::vector<double>& rest,
+              const std::vector<std::size_t>& free) {
   double s = 0.0;
   for (std::size_t r : free) {
     const double u = m.particles().x[r] - rest[r];
@@ -148,14 +153,15 @@ void perturb(model& m, const std::vector<std::size_t>& free, std::uint64_t seed)
 
 }  // namespace
 
-TEST_CASE("physics: Gershgorin omega_max_estimate is an upper bound within 2x of the exact omega_max") {
+TEST_CASE(
+    "physics: Gershgorin omega_max_estimate is an upper bound within 2x of the exact omega_max") {
   for (const auto& sc : systems()) {
     model m = sc.build();
     const double exact = exact_omega(m, sc.fixed);
     const double estimate = m.omega_max_estimate();
     MESSAGE(std::string(sc.name) << ": omega exact " << exact << " rad/s, Gershgorin " << estimate
-                    << ", ratio " << estimate / exact << "; stable_dt " << m.stable_dt()
-                    << " s vs 2/omega " << 2.0 / exact << " s");
+                                 << ", ratio " << estimate / exact << "; stable_dt "
+                                 << m.stable_dt() << " s vs 2/omega " << 2.0 / exact << " s");
     CHECK(estimate >= exact * (1.0 - 1e-9));
     CHECK(estimate <= 2.0 * exact);
     CHECK(m.stable_dt() == doctest::Approx(2.0 / estimate).epsilon(1e-15));
@@ -165,7 +171,9 @@ TEST_CASE("physics: Gershgorin omega_max_estimate is an upper bound within 2x of
   CHECK(exact_omega(m, {}) == doctest::Approx(std::sqrt(1.0e4 * (1.0 + 1.0 / 3.0))).epsilon(1e-9));
 }
 
-TEST_CASE("physics: central difference blows up just above dt = 2/omega_max and stays bounded just below") {
+TEST_CASE(
+    "physics: central difference blows up just above dt = 2/omega_max and stays bounded just "
+    "below") {
   const double wdt_hi = 1.02 * 2.0, wdt_lo = 0.98 * 2.0;
   const double B = std::sqrt(2.0 / (2.0 - wdt_lo * wdt_lo / 2.0));
   for (const auto& sc : systems()) {
@@ -199,8 +207,9 @@ TEST_CASE("physics: central difference blows up just above dt = 2/omega_max and 
       } catch (const edem::nonfinite_state&) {
         threw = true;
       }
-      MESSAGE(std::string(sc.name) << ": dt = 1.02 * 2/omega: amplitude x" << growth << " after " << steps
-                      << " steps" << std::string(threw ? " (nonfinite_state)" : ""));
+      MESSAGE(std::string(sc.name)
+              << ": dt = 1.02 * 2/omega: amplitude x" << growth << " after " << steps << " steps"
+              << std::string(threw ? " (nonfinite_state)" : ""));
       CHECK((threw || growth >= 1e3));
       CHECK(steps <= 200);
     }
@@ -217,8 +226,8 @@ TEST_CASE("physics: central difference blows up just above dt = 2/omega_max and 
         m.step();
         max_ratio = std::max(max_ratio, m_norm(m, rest, free) / u0);
       }
-      MESSAGE(std::string(sc.name) << ": dt = 0.98 * 2/omega: max ||u||_M / ||u0||_M = " << max_ratio
-                      << " over 2e4 steps (linear bound " << B << ")");
+      MESSAGE(std::string(sc.name) << ": dt = 0.98 * 2/omega: max ||u||_M / ||u0||_M = "
+                                   << max_ratio << " over 2e4 steps (linear bound " << B << ")");
       CHECK(max_ratio <= B * (sc.exactly_linear ? 1.0 + 1e-9 : 1.0 + 1e-3));
     }
   }
@@ -234,8 +243,8 @@ TEST_CASE("physics: a dt above stable_dt() is refused with std::domain_error nam
     m.add<axial_spring>({0, 1}, {16384.0});
     return m;
   };
-  const double too_big = 0.015625;    // 2^-6
-  const double fine = 0.0078125;      // 2^-7
+  const double too_big = 0.015625;  // 2^-6
+  const double fine = 0.0078125;    // 2^-7
   {
     model m = build(too_big);
     REQUIRE(m.stable_dt() < too_big);
@@ -299,7 +308,8 @@ TEST_CASE("physics: an unstable run throws nonfinite_state naming the step and t
     }
   } catch (const edem::nonfinite_state& e) {
     threw = true;
-    MESSAGE("nonfinite_state: step " << e.step << ", particle " << e.particle << ": " << std::string(e.what()));
+    MESSAGE("nonfinite_state: step " << e.step << ", particle " << e.particle << ": "
+                                     << std::string(e.what()));
     CHECK(e.step == steps_before);
     CHECK(m.step_count() == steps_before + 1);
     CHECK(e.particle == 3);

@@ -104,7 +104,8 @@ TEST_CASE("checkpoint: struct fields are decomposed one by one (no padding bytes
   using bearing_store = wall::store_type<shear_wall::bearing_spring>;
   // bearing params: 4 doubles and a one-byte enum (7 bytes of padding in memory)
   static_assert(field_count<bearing_store::params_type>() == 5);
-  static_assert(field_count<joint_store::params_type>() == 6);  // the clamp's trilinear tension side
+  static_assert(field_count<joint_store::params_type>() ==
+                6);                                            // the clamp's trilinear tension side
   static_assert(field_count<nail_store::params_type>() == 6);  // trilinear: d1 p1 d2 p2 d3 p3
   static_assert(field_count<nail_store::reference_type>() == 1);  // slip: the offset vector
   // the file does not depend on padding: two builds of the same wall give the same bytes
@@ -113,7 +114,9 @@ TEST_CASE("checkpoint: struct fields are decomposed one by one (no padding bytes
   CHECK(io::checkpoint_bytes(a.model()) == io::checkpoint_bytes(b.model()));
 }
 
-TEST_CASE("checkpoint: shear wall split at two points resumes bit-identically, springs broken before the second split") {
+TEST_CASE(
+    "checkpoint: shear wall split at two points resumes bit-identically, springs broken before the "
+    "second split") {
   constexpr std::uint64_t split1 = 1000, split2 = 2000, total = 3000;
   const auto dir = temp_dir("split");
 
@@ -171,8 +174,9 @@ TEST_CASE("checkpoint: a checkpoint of another model is refused, the model uncha
   other.nail_spacing = 0.3;  // another topology
   shear_wall b(other);
   const std::string before = io::checkpoint_bytes(b.model());
-  edem_test::expect_error<io::checkpoint_error>([&] { io::restore_checkpoint(b.model(), bytes, "x.ckpt"); },
-                                                {"checkpoint 'x.ckpt'", "fingerprint", "another model"});
+  edem_test::expect_error<io::checkpoint_error>(
+      [&] { io::restore_checkpoint(b.model(), bytes, "x.ckpt"); },
+      {"checkpoint 'x.ckpt'", "fingerprint", "another model"});
   CHECK(io::checkpoint_bytes(b.model()) == before);
 
   auto stiffer = fast_wall();
@@ -209,7 +213,8 @@ TEST_CASE("checkpoint: another format or library version, scalar size or dimensi
   const std::string good = io::checkpoint_bytes(a.model());
   auto patched = [&](std::size_t offset, std::uint32_t value) {
     std::string s = good;
-    for (int i = 0; i < 4; ++i) s[offset + static_cast<std::size_t>(i)] = static_cast<char>((value >> (8 * i)) & 0xFFu);
+    for (int i = 0; i < 4; ++i)
+      s[offset + static_cast<std::size_t>(i)] = static_cast<char>((value >> (8 * i)) & 0xFFu);
     return s;
   };
   shear_wall b(fast_wall());
@@ -219,17 +224,19 @@ TEST_CASE("checkpoint: another format or library version, scalar size or dimensi
       [&] { io::restore_checkpoint(b.model(), patched(8, io::checkpoint_format_version + 1)); },
       {newer.c_str(), current.c_str()});
   edem_test::expect_error<io::checkpoint_error>(
-      [&] { io::restore_checkpoint(b.model(), patched(12, 9)); }, {"written by edem 9.", "this is edem"});
+      [&] { io::restore_checkpoint(b.model(), patched(12, 9)); },
+      {"written by edem 9.", "this is edem"});
   edem_test::expect_error<io::checkpoint_error>(
       [&] { io::restore_checkpoint(b.model(), patched(24, 4)); }, {"scalar size = 4 bytes", "8"});
   edem_test::expect_error<io::checkpoint_error>(
       [&] { io::restore_checkpoint(b.model(), patched(28, 3)); }, {"dimension = 3", "2-D"});
   std::string not_ckpt = good;
   not_ckpt[0] = 'X';
-  edem_test::expect_error<io::checkpoint_error>([&] { io::restore_checkpoint(b.model(), not_ckpt); },
-                                                {"not an edem checkpoint"});
   edem_test::expect_error<io::checkpoint_error>(
-      [&] { io::load_checkpoint(b.model(), "/nonexistent/dir/x.ckpt"); }, {"cannot open", "/nonexistent/dir/x.ckpt"});
+      [&] { io::restore_checkpoint(b.model(), not_ckpt); }, {"not an edem checkpoint"});
+  edem_test::expect_error<io::checkpoint_error>(
+      [&] { io::load_checkpoint(b.model(), "/nonexistent/dir/x.ckpt"); },
+      {"cannot open", "/nonexistent/dir/x.ckpt"});
 }
 
 TEST_CASE("checkpoint: every truncation is detected and never half-loads") {
@@ -245,7 +252,8 @@ TEST_CASE("checkpoint: every truncation is detected and never half-loads") {
       io::restore_checkpoint(b.model(), std::string_view(good).substr(0, n));
     } catch (const io::checkpoint_error& e) {
       const std::string msg = e.what();
-      const bool named = msg.find("truncated") != std::string::npos || msg.find("shorter") != std::string::npos;
+      const bool named =
+          msg.find("truncated") != std::string::npos || msg.find("shorter") != std::string::npos;
       if (!named) CAPTURE(msg);
       CHECK(named);
       ++refused;
@@ -253,8 +261,8 @@ TEST_CASE("checkpoint: every truncation is detected and never half-loads") {
   }
   CHECK(refused == static_cast<int>(good.size()));
   // a trailing byte is refused too
-  edem_test::expect_error<io::checkpoint_error>([&] { io::restore_checkpoint(b.model(), good + "x"); },
-                                                {"trailing bytes"});
+  edem_test::expect_error<io::checkpoint_error>(
+      [&] { io::restore_checkpoint(b.model(), good + "x"); }, {"trailing bytes"});
   CHECK(io::checkpoint_bytes(b.model()) == before);
 }
 
@@ -295,15 +303,19 @@ TEST_CASE("checkpoint: an atomic save replaces the old checkpoint, a file on dis
   const std::string s = read_file(dir / "c.ckpt");
   write_file(dir / "cut.ckpt", s.substr(0, s.size() / 2));
   shear_wall b(fast_wall());
-  edem_test::expect_error<io::checkpoint_error>([&] { io::load_checkpoint(b.model(), dir / "cut.ckpt"); },
-                                                {"cut.ckpt", "truncated"});
+  edem_test::expect_error<io::checkpoint_error>(
+      [&] { io::load_checkpoint(b.model(), dir / "cut.ckpt"); }, {"cut.ckpt", "truncated"});
   CHECK(b.model().step_count() == 0);
   std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("checkpoint: user blob helpers round-trip and reject short data") {
   io::blob_writer w;
-  w.put<std::uint64_t>(42).put(3.25).put(true).put_vector(std::vector<double>{1.0, -0.0, 1e300}).put_string("abc");
+  w.put<std::uint64_t>(42)
+      .put(3.25)
+      .put(true)
+      .put_vector(std::vector<double>{1.0, -0.0, 1e300})
+      .put_string("abc");
   io::blob_reader r(w.bytes());
   CHECK(r.get<std::uint64_t>("n") == 42);
   CHECK(r.get<double>("x") == 3.25);
@@ -332,8 +344,10 @@ TEST_CASE("checkpoint: a well-formed checkpoint with a non-finite state is refus
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::memcpy(bytes.data() + x0, &nan, sizeof nan);
   // a valid checksum over the changed payload, so that the value check is what refuses it
-  const std::uint64_t sum = io::ckpt_detail::fnv1a64_of(std::string_view(bytes).substr(io::checkpoint_header_size));
-  for (int i = 0; i < 8; ++i) bytes[48 + static_cast<std::size_t>(i)] = static_cast<char>((sum >> (8 * i)) & 0xFFu);
+  const std::uint64_t sum =
+      io::ckpt_detail::fnv1a64_of(std::string_view(bytes).substr(io::checkpoint_header_size));
+  for (int i = 0; i < 8; ++i)
+    bytes[48 + static_cast<std::size_t>(i)] = static_cast<char>((sum >> (8 * i)) & 0xFFu);
   shear_wall b(fast_wall());
   edem_test::expect_error<io::checkpoint_error>([&] { io::restore_checkpoint(b.model(), bytes); },
                                                 {"particle positions", "entry 0 is not finite"});

@@ -40,12 +40,17 @@ model_t angle_model(double theta, double theta0, double k) {
 
 }  // namespace
 
-TEST_CASE("degenerate: axial spring with coincident nodes is refused at build, finite when nodes meet in a run") {
+TEST_CASE(
+    "degenerate: axial spring with coincident nodes is refused at build, finite when nodes meet in "
+    "a run") {
   model_t m(1e-4);
   m.add_particle(V(0, 0), 1.0);
   m.add_particle(V(0, 0), 1.0);
-  edem_test::expect_error<std::invalid_argument>([&] { m.add<axial_spring>({0, 1}, {100.0}); },
-                                                 {"axial spring rest length L0", "must not coincide"});
+  edem_test::expect_error<std::invalid_argument>(
+      [&] {
+        m.add<axial_spring>({0, 1}, {100.0});
+      },
+      {"axial spring rest length L0", "must not coincide"});
   // explicit rest length: the spring exists with coincident nodes; no direction, no force
   m.add<axial_spring>({0, 1}, {100.0}, {0.5});
   m.evaluate_forces();
@@ -102,7 +107,8 @@ TEST_CASE("degenerate: angle spring folded back onto itself (d = pi) is finite a
   // wrap +-pi, the energy's discontinuity; either way round, |M| = k pi
   auto m = angle_model(0.0, pi, 50.0);
   m.evaluate_forces();
-  CHECK(std::abs(m.springs<angular_spring>().force[0]) == doctest::Approx(50.0 * pi).epsilon(1e-12));
+  CHECK(std::abs(m.springs<angular_spring>().force[0]) ==
+        doctest::Approx(50.0 * pi).epsilon(1e-12));
   CHECK(all_finite(m.particles().f));
   // and it runs: 1e4 steps at 0.9 of the stable step, never NaN
   m.set_dt(0.9 * m.stable_dt());
@@ -111,13 +117,18 @@ TEST_CASE("degenerate: angle spring folded back onto itself (d = pi) is finite a
   CHECK(all_finite(m.particles().v));
 }
 
-TEST_CASE("degenerate: angle spring with a zero-length arm is refused at build, finite when an arm collapses") {
+TEST_CASE(
+    "degenerate: angle spring with a zero-length arm is refused at build, finite when an arm "
+    "collapses") {
   model_t m(1e-4);
   m.add_particle(V(0, 0), 1.0);
   m.add_particle(V(0, 0), 1.0);
   m.add_particle(V(1, 0), 1.0);
-  edem_test::expect_error<std::invalid_argument>([&] { m.add<angular_spring>({0, 1, 2}, {1.0}); },
-                                                 {"angular spring arm |A - B|", "must not coincide"});
+  edem_test::expect_error<std::invalid_argument>(
+      [&] {
+        m.add<angular_spring>({0, 1, 2}, {1.0});
+      },
+      {"angular spring arm |A - B|", "must not coincide"});
   m.add<angular_spring>({0, 1, 2}, {1.0}, edem::angular::from_angle(1.0));
   m.evaluate_forces();
   CHECK(all_finite(m.particles().f));
@@ -155,8 +166,11 @@ TEST_CASE("degenerate: joint component between coincident nodes needs an explici
   model_t m(1e-5);
   m.add_particle(V(1, 1), 1.0);
   m.add_particle(V(1, 1), 1.0);
-  edem_test::expect_error<std::invalid_argument>([&] { m.add<joint_spring>({0, 1}, {1e5}); },
-                                                 {"axial_component node distance", "local_axes"});
+  edem_test::expect_error<std::invalid_argument>(
+      [&] {
+        m.add<joint_spring>({0, 1}, {1e5});
+      },
+      {"axial_component node distance", "local_axes"});
   m.add<joint_spring>({0, 1}, {1e5}, edem::local_axes::axial<double, 2>(V(0, 1)));
   m.evaluate_forces();
   CHECK(m.particles().f == std::vector<double>{0, 0, 0, 0});

@@ -42,7 +42,8 @@ using V = edem::vec<double, 2>;
 using axial_spring = edem::spring<edem::axial, edem::linear>;
 using angular_spring = edem::spring<edem::angular, edem::linear>;
 template <class Damping>
-using lattice = edem::model<double, 2, Damping, edem::central_difference, axial_spring, angular_spring>;
+using lattice =
+    edem::model<double, 2, Damping, edem::central_difference, axial_spring, angular_spring>;
 
 /// splitmix64: deterministic with every standard library.
 struct rng {
@@ -65,11 +66,12 @@ struct random_model_spec {
   bool small = false;     ///< at most 4 x 3 particles (for the long runs)
 };
 
-/// nx x ny jittered grid (3..6 x 2..4) (spacing 0.1 m +- 20 %), masses 0.5..2 kg; axial springs along
-/// rows, columns and one diagonal per cell (k 0.5e4..2e4 N/m), angular springs along each
-/// row (k 5..20 N m/rad). Returns the loads applied (for the balances).
+/// nx x ny jittered grid (3..6 x 2..4) (spacing 0.1 m +- 20 %), masses 0.5..2 kg; axial springs
+/// along rows, columns and one diagonal per cell (k 0.5e4..2e4 N/m), angular springs along each row
+/// (k 5..20 N m/rad). Returns the loads applied (for the balances).
 template <class M>
-std::vector<std::pair<edem::index_t, V>> build_random(M& m, std::uint64_t seed, const random_model_spec& spec) {
+std::vector<std::pair<edem::index_t, V>> build_random(M& m, std::uint64_t seed,
+                                                      const random_model_spec& spec) {
   rng r{seed};
   const int nx = 3 + static_cast<int>(r.next() % (spec.small ? 2 : 4));
   const int ny = 2 + static_cast<int>(r.next() % (spec.small ? 2 : 3));
@@ -80,12 +82,15 @@ std::vector<std::pair<edem::index_t, V>> build_random(M& m, std::uint64_t seed, 
                      r.uniform(0.5, 2.0));
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
-      if (i + 1 < nx) m.template add<axial_spring>({id(i, j), id(i + 1, j)}, {r.uniform(0.5e4, 2e4)});
-      if (j + 1 < ny) m.template add<axial_spring>({id(i, j), id(i, j + 1)}, {r.uniform(0.5e4, 2e4)});
+      if (i + 1 < nx)
+        m.template add<axial_spring>({id(i, j), id(i + 1, j)}, {r.uniform(0.5e4, 2e4)});
+      if (j + 1 < ny)
+        m.template add<axial_spring>({id(i, j), id(i, j + 1)}, {r.uniform(0.5e4, 2e4)});
       if (i + 1 < nx && j + 1 < ny)
         m.template add<axial_spring>({id(i, j), id(i + 1, j + 1)}, {r.uniform(0.5e4, 2e4)});
       if (i > 0 && i + 1 < nx)
-        m.template add<angular_spring>({id(i - 1, j), id(i, j), id(i + 1, j)}, {r.uniform(5.0, 20.0)});
+        m.template add<angular_spring>({id(i - 1, j), id(i, j), id(i + 1, j)},
+                                       {r.uniform(5.0, 20.0)});
     }
   auto& p = m.particles();
   for (edem::index_t i = 0; i < p.size(); ++i)
@@ -106,7 +111,8 @@ template <class M>
 V momentum(const M& m) {
   const auto& p = m.particles();
   V s = V::Zero();
-  for (edem::index_t i = 0; i < p.size(); ++i) s += p.mass[static_cast<std::size_t>(i)] * p.velocity(i);
+  for (edem::index_t i = 0; i < p.size(); ++i)
+    s += p.mass[static_cast<std::size_t>(i)] * p.velocity(i);
   return s;
 }
 
@@ -133,7 +139,8 @@ TEST_CASE("property: random free lattices, momentum changes by exactly the load 
       double s = 0;
       const auto& p = m.particles();
       for (edem::index_t i = 0; i < p.size(); ++i)
-        s += p.mass[static_cast<std::size_t>(i)] * p.velocity(i).norm() + m.dt() * p.force(i).norm();
+        s +=
+            p.mass[static_cast<std::size_t>(i)] * p.velocity(i).norm() + m.dt() * p.force(i).norm();
       scale = std::max(scale, s);
     }
     const V expect = p0 + static_cast<double>(steps) * m.dt() * F;
@@ -188,7 +195,9 @@ TEST_CASE("property: random damped lattices, energy in = stored + dissipated wit
   }
 }
 
-TEST_CASE("property: random lattices run 1e4 steps at dt = stable_dt() with no NaN and no energy growth") {
+TEST_CASE(
+    "property: random lattices run 1e4 steps at dt = stable_dt() with no NaN and no energy "
+    "growth") {
   for (std::uint64_t seed = 21; seed <= 23; ++seed) {
     CAPTURE(seed);
     lattice<edem::particle_viscous> m(1.0, {0.02});
@@ -211,15 +220,16 @@ TEST_CASE("property: random lattices run 1e4 steps at dt = stable_dt() with no N
   }
 }
 
-TEST_CASE("property: a dt made unstable on purpose is refused, forced it stops with a clear error") {
+TEST_CASE(
+    "property: a dt made unstable on purpose is refused, forced it stops with a clear error") {
   for (std::uint64_t seed = 31; seed <= 34; ++seed) {
     CAPTURE(seed);
     lattice<edem::no_damping> m(1.0);
     build_random(m, seed, {.fix_left = true, .loads = false});
     const double limit = m.stable_dt();
     m.set_dt(1.01 * limit);
-    edem_test::expect_error<std::domain_error>([&] { m.step(); },
-                                               {"time step dt", "exceeds the stable limit", "reduce dt"});
+    edem_test::expect_error<std::domain_error>(
+        [&] { m.step(); }, {"time step dt", "exceeds the stable limit", "reduce dt"});
     CHECK(m.step_count() == 0);
     m.set_dt(3.0 * limit);
     m.allow_unstable_dt();

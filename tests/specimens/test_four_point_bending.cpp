@@ -30,8 +30,9 @@ TEST_CASE("four-point bending: closed forms, numbers by hand") {
   CHECK(edem::specimens::four_point_deflection_eb(1e4, 0.6, 1.8, 7.5e9, I) ==
         doctest::Approx(0.01656).epsilon(1e-12));
   // + L^2 P a / (12 E I) = 0.01 * 1e4 * 0.6 / 750000 = 8e-5 m
-  CHECK(edem::specimens::four_point_deflection_chain(1e4, 0.6, 1.8, 7.5e9, I, 0.1, 7.5e9 * I / 0.1) ==
-        doctest::Approx(0.01664).epsilon(1e-12));
+  CHECK(
+      edem::specimens::four_point_deflection_chain(1e4, 0.6, 1.8, 7.5e9, I, 0.1, 7.5e9 * I / 0.1) ==
+      doctest::Approx(0.01664).epsilon(1e-12));
   CHECK(edem::specimens::four_point_kb_exact(0.6, 1.8, I, 0.1) ==
         doctest::Approx(I / 0.1 * (1 + 36.0 / (23.0 * 324.0))).epsilon(1e-12));
 }
@@ -53,7 +54,8 @@ TEST_CASE("four-point bending: default specimen within 2 % of Euler-Bernoulli") 
   // first-mode step response: overshoot 16.3 % at zeta = 0.5 (higher modes and the
   // particle-wise damping shift it a little)
   const double peak = *std::max_element(r.history_deflection.begin(), r.history_deflection.end());
-  CHECK(peak / r.deflection - 1 == doctest::Approx(std::exp(-0.5 * std::numbers::pi / std::sqrt(0.75))).epsilon(0.15));
+  CHECK(peak / r.deflection - 1 ==
+        doctest::Approx(std::exp(-0.5 * std::numbers::pi / std::sqrt(0.75))).epsilon(0.15));
   CHECK(r.history_deflection.front() == 0.0);
   CHECK(r.history_deflection.back() == r.deflection);
 }

@@ -43,7 +43,8 @@ shear_wall_params reduced() {
 /// The reduced run, done once for all the test cases below (doctest would re-run a test
 /// case per SUBCASE).
 const edem::specimens::shear_wall_result& reduced_run() {
-  static const edem::specimens::shear_wall_result r = edem::specimens::run_shear_wall(reduced(), 0.150);
+  static const edem::specimens::shear_wall_result r =
+      edem::specimens::run_shear_wall(reduced(), 0.150);
   return r;
 }
 
@@ -58,8 +59,8 @@ TEST_CASE("shear wall: builder counts of the full wall, by hand") {
   CHECK(w.model().springs<shear_wall::nail_spring>().size() == 46);
   for (const auto& n : w.nails()) {
     const double x = n.position[0], y = n.position[1];
-    const bool on_edge = std::abs(x) < 1e-9 || std::abs(x - p.width) < 1e-9 ||
-                         std::abs(y) < 1e-9 || std::abs(y - p.height) < 1e-9;
+    const bool on_edge = std::abs(x) < 1e-9 || std::abs(x - p.width) < 1e-9 || std::abs(y) < 1e-9 ||
+                         std::abs(y - p.height) < 1e-9;
     CHECK(on_edge);
   }
   int corners = 0;
@@ -91,7 +92,8 @@ TEST_CASE("shear wall: builder counts of the full wall, by hand") {
   REQUIRE(w.model().springs<shear_wall::tie_rod_spring>().size() == 1);
   CHECK(w.model().springs<shear_wall::tie_rod_spring>().nodes[w.tie_rod_left()][1] == w.node_a());
   // an M16 rod, E 210 GPa, from 50 mm below the sill's centre-line to A: E A / L by hand
-  CHECK(w.tie_rod_stiffness() == doctest::Approx(210e9 * 3.14159265358979 * 0.016 * 0.016 / 4 / 2.55).epsilon(1e-12));
+  CHECK(w.tie_rod_stiffness() ==
+        doctest::Approx(210e9 * 3.14159265358979 * 0.016 * 0.016 / 4 / 2.55).epsilon(1e-12));
   // dt = 1e-5 s is stable for the default wall; 2e6 steps to 200 mm at 10 mm/s
   CHECK(w.stable_dt() > 1e-5);
   CHECK_FALSE(w.dt_reduced());
@@ -120,7 +122,6 @@ TEST_CASE("shear wall: reduced wall, the load rises from zero") {
     const double Pmax = *std::max_element(r.load.begin(), r.load.end());
     CHECK(r.max_drag < 0.2 * Pmax);
   }
-
 }
 
 TEST_CASE("shear wall: reduced wall, nails fail, starting at a panel corner, in time order") {

@@ -34,7 +34,8 @@ shear_wall_params coarse(double drive_m) {
 
 /// Force [N] that spring s of store `st` puts on its node `a`: -P dd/dx_a.
 template <class Store>
-v2 nodal_force(const Store& st, const edem::particle_set<double, 2>& pt, std::size_t s, std::size_t a) {
+v2 nodal_force(const Store& st, const edem::particle_set<double, 2>& pt, std::size_t s,
+               std::size_t a) {
   using K = typename Store::kinematics;
   const auto m = K::template measure<double, 2>(st.reference[s], st.gather(pt.x, s));
   return -st.force[s] * m.gradient[a];
@@ -114,7 +115,8 @@ TEST_CASE("shear wall: moment equilibrium of the wall above the sill, V H = N B 
   CHECK(std::abs(M_load + M_tie + M_feet + M_nails + M_drag) < 0.02 * VH);
 }
 
-TEST_CASE("shear wall: the tie-rod follows the column, the roller lifts its foot by H gamma^2 / 2") {
+TEST_CASE(
+    "shear wall: the tie-rod follows the column, the roller lifts its foot by H gamma^2 / 2") {
   // To see the kinematics alone the other vertical compliances are made stiff: a thick rod
   // and stiff bearings (the defaults add the rod's stretch and the embedment under it to the
   // foot's lift: docs/shear_wall.md). The full wall, driven at 20 mm/s to just past 1/20 rad.

@@ -46,7 +46,8 @@ TEST_CASE("two-rail shear: the end effect of the nominal reading shrinks with le
   CHECK(r.g_nominal > r0.g_nominal);
   CHECK(r.g_nominal < 0.5e9);
   // a boundary layer of fixed width: the deficit 1 - G_nom/G roughly halves
-  CHECK((1 - r.g_nominal / 0.5e9) / (1 - r0.g_nominal / 0.5e9) == doctest::Approx(0.5).epsilon(0.2));
+  CHECK((1 - r.g_nominal / 0.5e9) / (1 - r0.g_nominal / 0.5e9) ==
+        doctest::Approx(0.5).epsilon(0.2));
 }
 
 TEST_CASE("two-rail shear: rectangular cells and the orthotropic edge rule keep G") {

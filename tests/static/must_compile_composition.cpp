@@ -49,8 +49,10 @@ void exercise() {
 }
 
 [[maybe_unused]] void instantiate() {
-  exercise<edem::model<float, 2, edem::no_damping, edem::central_difference, normal, rotational, nail>>();
-  exercise<edem::model<double, 2, edem::particle_viscous, edem::velocity_verlet, normal, rotational>>();
+  exercise<edem::model<float, 2, edem::no_damping, edem::central_difference, normal, rotational,
+                       nail>>();
+  exercise<
+      edem::model<double, 2, edem::particle_viscous, edem::velocity_verlet, normal, rotational>>();
   exercise<edem::model<long double, 2, edem::spring_dashpot, edem::central_difference, normal>>();
   exercise<edem::model<double, 3, edem::spring_dashpot, edem::velocity_verlet, normal, nail>>();
   exercise<edem::model<double, 2, edem::no_damping, edem::central_difference,

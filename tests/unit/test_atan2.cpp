@@ -18,8 +18,8 @@ TEST_CASE("rational_atan2 is within 2 ulp of pi of std::atan2 over all quadrants
   double max_rel_small = 0.0;
   for (int n = 0; n < 1000000; ++n) {
     double x = u(rng), y = u(rng);
-    if (n % 3 == 0) y *= 1e-3;           // near the x axis: the straight member's case
-    if (n % 7 == 0) x *= 1e-6;           // near the y axis
+    if (n % 3 == 0) y *= 1e-3;  // near the x axis: the straight member's case
+    if (n % 7 == 0) x *= 1e-6;  // near the y axis
     const double ref = std::atan2(y, x);
     const double got = edem::rational_atan2(y, x);
     max_abs = std::max(max_abs, std::abs(got - ref));

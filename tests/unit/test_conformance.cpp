@@ -61,8 +61,9 @@ edem::angular::reference<long double, D> ref_ld(const edem::angular::reference<S
 }
 
 template <class K, class S, int D>
-long double energy_linear(const typename K::template reference<S, D>& r, S k,
-                          const std::array<edem::vec<long double, D>, static_cast<std::size_t>(K::arity)>& x) {
+long double energy_linear(
+    const typename K::template reference<S, D>& r, S k,
+    const std::array<edem::vec<long double, D>, static_cast<std::size_t>(K::arity)>& x) {
   const auto rl = ref_ld<S, D>(r);
   const auto m = K::template measure<long double, D>(rl, x);
   return edem::linear::energy<long double>({static_cast<long double>(k)}, {}, m.deformation);
@@ -86,9 +87,9 @@ std::array<edem::vec<long double, D>, static_cast<std::size_t>(K::arity)> fd_for
   };
   for (std::size_t a = 0; a < n; ++a)
     for (int c = 0; c < D; ++c)
-      out[a][c] = -(-e_at(a, c, 2 * h) + 8 * e_at(a, c, h) - 8 * e_at(a, c, -h) +
-                    e_at(a, c, -2 * h)) /
-                  (12 * h);
+      out[a][c] =
+          -(-e_at(a, c, 2 * h) + 8 * e_at(a, c, h) - 8 * e_at(a, c, -h) + e_at(a, c, -2 * h)) /
+          (12 * h);
   return out;
 }
 
@@ -238,7 +239,8 @@ auto angular_configs(double rest_angle_spread, double perturbation) {
     const double la = len(rng), lc = len(rng);
     std::array<edem::vec<S, 2>, 3> r;
     r[1] = random_vec<S, 2>(rng, -1, 1);
-    r[0] = r[1] + edem::vec<S, 2>(static_cast<S>(la * std::cos(phi)), static_cast<S>(la * std::sin(phi)));
+    r[0] = r[1] +
+           edem::vec<S, 2>(static_cast<S>(la * std::cos(phi)), static_cast<S>(la * std::sin(phi)));
     r[2] = r[1] + edem::vec<S, 2>(static_cast<S>(lc * std::cos(phi + theta0)),
                                   static_cast<S>(lc * std::sin(phi + theta0)));
     auto x = r;
@@ -297,7 +299,7 @@ TEST_CASE("degenerate geometry gives finite forces, never NaN") {
   CHECK(ms.gradient[0].isZero());
   // angular spring with a collapsed arm
   const auto mg = edem::angular::measure<double, 2>(edem::angular::from_angle(3.0),
-                                                     {V(0, 0), V(0, 0), V(1, 0)});
+                                                    {V(0, 0), V(0, 0), V(1, 0)});
   CHECK(std::isfinite(mg.deformation));
   CHECK(mg.gradient[0].isZero());
   CHECK(edem::detail::is_finite(mg.gradient[1]));

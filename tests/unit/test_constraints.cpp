@@ -24,7 +24,8 @@ TEST_CASE("constraints: free fall under gravity is exact for the leapfrog scheme
   for (int n = 1; n <= 200; ++n) {
     m.step();
     const double t = n * dt;
-    CHECK(m.particles().position(p)[1] == doctest::Approx(10 + v0 * t + g * t * t / 2).epsilon(1e-12));
+    CHECK(m.particles().position(p)[1] ==
+          doctest::Approx(10 + v0 * t + g * t * t / 2).epsilon(1e-12));
   }
   CHECK(m.particles().position(p)[0] == 0.0);
 }
@@ -39,7 +40,8 @@ TEST_CASE("constraints: a nodal load with a time factor accelerates as F(t)/m") 
   const int steps = 100;
   m.run(steps);
   const double n = steps - 1;  // last force evaluated at t = (steps - 1) dt
-  CHECK(m.particles().velocity(p)[0] == doctest::Approx(F0 * dt * dt * n * (n + 1) / (2 * mass)).epsilon(1e-12));
+  CHECK(m.particles().velocity(p)[0] ==
+        doctest::Approx(F0 * dt * dt * n * (n + 1) / (2 * mass)).epsilon(1e-12));
 }
 
 TEST_CASE("constraints: loads added during a run act from the next step, in either assembly") {
@@ -58,7 +60,8 @@ TEST_CASE("constraints: loads added during a run act from the next step, in eith
     m.add_load(3, V(0, F1));
     m.add_load(550, V(F0, 0));  // a second load on the same particle adds
     m.run(20);
-    CHECK(m.particles().velocity(550)[0] == doctest::Approx(F0 * dt * (10 + 2 * 20) / mass).epsilon(1e-12));
+    CHECK(m.particles().velocity(550)[0] ==
+          doctest::Approx(F0 * dt * (10 + 2 * 20) / mass).epsilon(1e-12));
     CHECK(m.particles().velocity(3)[1] == doctest::Approx(F1 * dt * 20 / mass).epsilon(1e-12));
     CHECK(m.particles().velocity(3)[0] == 0.0);
     double others = 0;

@@ -10,15 +10,16 @@
 namespace {
 using axial_only = edem::model<double, 2, edem::no_damping, edem::central_difference,
                                edem::spring<edem::axial, edem::trilinear>>;
-using with_angles = edem::model<double, 2, edem::no_damping, edem::central_difference,
-                                edem::spring<edem::axial, edem::linear>,
-                                edem::spring<edem::angular, edem::linear>>;
+using with_angles =
+    edem::model<double, 2, edem::no_damping, edem::central_difference,
+                edem::spring<edem::axial, edem::linear>, edem::spring<edem::angular, edem::linear>>;
 static_assert(axial_only::max_arity == 2);
 static_assert(with_angles::max_arity == 3);
-static_assert(std::is_same_v<decltype(axial_only::fracture_event_type::nodes),
-                             std::array<edem::index_t, 2>>);
+static_assert(
+    std::is_same_v<decltype(axial_only::fracture_event_type::nodes), std::array<edem::index_t, 2>>);
 static_assert(std::is_convertible_v<edem::fracture_event<double, 2>, edem::fracture_event<double>>);
-static_assert(!std::is_convertible_v<edem::fracture_event<double>, edem::fracture_event<double, 2>>);
+static_assert(
+    !std::is_convertible_v<edem::fracture_event<double>, edem::fracture_event<double, 2>>);
 
 /// Takes the model's own event type (two nodes).
 struct exact_observer {

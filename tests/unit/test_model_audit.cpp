@@ -13,7 +13,8 @@ using normal = edem::spring<edem::axial, edem::linear>;
 using V = edem::vec<double, 2>;
 }  // namespace
 
-TEST_CASE("damping: particle_viscous on a node with two springs k1 != k2 is 2 h sqrt(m (k1 + k2))") {
+TEST_CASE(
+    "damping: particle_viscous on a node with two springs k1 != k2 is 2 h sqrt(m (k1 + k2))") {
   // node 1 between nodes 0 and 2 on the x axis: each axial spring's node block is k n n^T,
   // largest eigenvalue k, so node 1 sees k1 + k2, the ends k1 and k2 (docs/method.md 2.3)
   const double h = 0.05, k1 = 3.0e5, k2 = 7.0e5, m0 = 2.0, m1 = 5.0, m2 = 0.5;
@@ -31,7 +32,8 @@ TEST_CASE("damping: particle_viscous on a node with two springs k1 != k2 is 2 h 
   CHECK(c[1] != doctest::Approx(2 * h * std::sqrt(m1 * k1)).epsilon(1e-3));  // both springs count
 }
 
-TEST_CASE("stable dt: a free mass on a spring to a fixed, much lighter mass gives 2 / sqrt(k / m)") {
+TEST_CASE(
+    "stable dt: a free mass on a spring to a fixed, much lighter mass gives 2 / sqrt(k / m)") {
   // the only unknown is the free mass's x (its y is fixed too): omega = sqrt(k / m) exactly.
   // Counting the fixed mass's row would give sqrt(2 k / m_light), its column sqrt(2 k / m).
   const double k = 4.0e6, mass = 3.0, light = 1e-3;

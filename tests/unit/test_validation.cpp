@@ -43,31 +43,66 @@ TEST_CASE("bad springs are rejected with the value named") {
   const auto b = m.add_particle(V(1, 0), 1.0);
   const auto c = m.add_particle(V(2, 0), 1.0);
   const auto d = m.add_particle(V(0, 0), 1.0);  // coincides with a
-  expect_error<std::invalid_argument>([&] { m.add<normal>({a, 7}, {1.0}); },
-                                      {"spring node index", "7", "[0, 4)"});
-  expect_error<std::invalid_argument>([&] { m.add<normal>({-1, a}, {1.0}); },
-                                      {"spring node index", "-1"});
-  expect_error<std::invalid_argument>([&] { m.add<normal>({b, b}, {1.0}); },
-                                      {"repeated", "1", "distinct"});
-  expect_error<std::invalid_argument>([&] { m.add<rotational>({a, b, a}, {1.0}); },
-                                      {"repeated", "distinct"});
-  expect_error<std::invalid_argument>([&] { m.add<normal>({a, b}, {0.0}); },
-                                      {"stiffness k", "= 0", "> 0"});
-  expect_error<std::invalid_argument>([&] { m.add<normal>({a, b}, {-3.0}); },
-                                      {"stiffness k", "-3"});
-  expect_error<std::invalid_argument>([&] { m.add<normal>({a, b}, {qnan}); },
-                                      {"stiffness k", "nan"});
-  expect_error<std::invalid_argument>([&] { m.add<normal>({a, d}, {1.0}); },
-                                      {"rest length", "0", "must not coincide"});
-  expect_error<std::invalid_argument>([&] { m.add<normal>({a, b}, {1.0}, {-1.0}); },
-                                      {"rest length", "-1"});
-  expect_error<std::invalid_argument>([&] { m.add<rotational>({a, d, b}, {1.0}); },
-                                      {"arm", "must not coincide"});
   expect_error<std::invalid_argument>(
-      [&] { m.add<rotational>({a, b, c}, {1.0}, edem::angular::from_angle(qnan)); },
+      [&] {
+        m.add<normal>({a, 7}, {1.0});
+      },
+      {"spring node index", "7", "[0, 4)"});
+  expect_error<std::invalid_argument>(
+      [&] {
+        m.add<normal>({-1, a}, {1.0});
+      },
+      {"spring node index", "-1"});
+  expect_error<std::invalid_argument>(
+      [&] {
+        m.add<normal>({b, b}, {1.0});
+      },
+      {"repeated", "1", "distinct"});
+  expect_error<std::invalid_argument>(
+      [&] {
+        m.add<rotational>({a, b, a}, {1.0});
+      },
+      {"repeated", "distinct"});
+  expect_error<std::invalid_argument>(
+      [&] {
+        m.add<normal>({a, b}, {0.0});
+      },
+      {"stiffness k", "= 0", "> 0"});
+  expect_error<std::invalid_argument>(
+      [&] {
+        m.add<normal>({a, b}, {-3.0});
+      },
+      {"stiffness k", "-3"});
+  expect_error<std::invalid_argument>(
+      [&] {
+        m.add<normal>({a, b}, {qnan});
+      },
+      {"stiffness k", "nan"});
+  expect_error<std::invalid_argument>(
+      [&] {
+        m.add<normal>({a, d}, {1.0});
+      },
+      {"rest length", "0", "must not coincide"});
+  expect_error<std::invalid_argument>(
+      [&] {
+        m.add<normal>({a, b}, {1.0}, {-1.0});
+      },
+      {"rest length", "-1"});
+  expect_error<std::invalid_argument>(
+      [&] {
+        m.add<rotational>({a, d, b}, {1.0});
+      },
+      {"arm", "must not coincide"});
+  expect_error<std::invalid_argument>(
+      [&] {
+        m.add<rotational>({a, b, c}, {1.0}, edem::angular::from_angle(qnan));
+      },
       {"theta0", "nan"});
-  expect_error<std::invalid_argument>([&] { m.add<nail>({a, d}, {1.0}, {V(qnan, 0)}); },
-                                      {"offset", "nan"});
+  expect_error<std::invalid_argument>(
+      [&] {
+        m.add<nail>({a, d}, {1.0}, {V(qnan, 0)});
+      },
+      {"offset", "nan"});
   // a nail between coincident particles is fine: that is what nails are
   CHECK_NOTHROW(m.add<nail>({a, d}, {1.0}));
   CHECK(m.springs<normal>().size() == 0);

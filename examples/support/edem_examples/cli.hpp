@@ -18,9 +18,10 @@
 /// and nothing is created before the run is refused. A range's message gives the option's
 /// unit, the last `[...]` of its help text: `--d3-mm: -5 is out of range: expected > 0 [mm]`.
 ///
-/// Exit codes of the examples (the default --help epilog, examples/support/edem_examples/example_main.hpp):
-/// 0 success, 1 an error while running, 2 bad input (refused before anything was written),
-/// 3 the run completed but its characteristic values are undefined.
+/// Exit codes of the examples (the default --help epilog,
+/// examples/support/edem_examples/example_main.hpp): 0 success, 1 an error while running, 2 bad
+/// input (refused before anything was written), 3 the run completed but its characteristic values
+/// are undefined.
 
 #include <CLI/CLI.hpp>
 
@@ -108,7 +109,8 @@ class cli {
 
   cli(std::string program, std::string description, std::filesystem::path default_out)
       : m_app(std::move(description), std::move(program)), m_out_text(default_out.string()) {
-    m_app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // the last one given counts
+    m_app.option_defaults()->multi_option_policy(
+        CLI::MultiOptionPolicy::TakeLast);  // the last one given counts
     m_app.add_option("--out", m_out_text, "output directory")
         ->type_name("DIR")
         ->default_str(m_out_text)
@@ -152,9 +154,11 @@ class cli {
 
   /// Registers `--name <text>` (a path, a list, ...: the example checks it); `given(name)`
   /// tells whether it was on the command line.
-  cli& text(const std::string& name, std::string& value, std::string help, std::string type_name = "TEXT") {
+  cli& text(const std::string& name, std::string& value, std::string help,
+            std::string type_name = "TEXT") {
     check_name(name);
-    auto* o = m_app.add_option("--" + name, value, std::move(help))->type_name(std::move(type_name));
+    auto* o =
+        m_app.add_option("--" + name, value, std::move(help))->type_name(std::move(type_name));
     if (!value.empty()) o->default_str(value);
     o->check(non_empty());
     return *this;
@@ -182,9 +186,8 @@ class cli {
 
   /// True if `name` (an option without its dashes, or a positional's NAME) was given.
   [[nodiscard]] bool given(const std::string& name) const {
-    const auto* o = m_app.get_option_no_throw(name.empty() || std::isupper(static_cast<unsigned char>(name[0]))
-                                                  ? name
-                                                  : "--" + name);
+    const auto* o = m_app.get_option_no_throw(
+        name.empty() || std::isupper(static_cast<unsigned char>(name[0])) ? name : "--" + name);
     return o != nullptr && o->count() > 0;
   }
 
@@ -220,8 +223,9 @@ class cli {
   }
 
   static CLI::Validator non_empty() {
-    return CLI::Validator([](std::string& s) -> std::string { return s.empty() ? "an empty value" : std::string{}; },
-                          "", "non-empty");
+    return CLI::Validator(
+        [](std::string& s) -> std::string { return s.empty() ? "an empty value" : std::string{}; },
+        "", "non-empty");
   }
 
   void check_name(const std::string& name) const {
@@ -247,7 +251,8 @@ class cli {
     if (limited) help += " (accepted: " + r.text("") + ")";
     auto* o = m_app.add_option("--" + name, value, std::move(help))
                   ->type_name(integer ? "INT" : "NUM")
-                  ->default_str(integer ? std::to_string(static_cast<long long>(value)) : show(static_cast<double>(value)));
+                  ->default_str(integer ? std::to_string(static_cast<long long>(value))
+                                        : show(static_cast<double>(value)));
     o->check(CLI::Validator(
         [r, unit, integer](std::string& s) -> std::string {
           double v = 0;
@@ -266,7 +271,8 @@ class cli {
               return "'" + s + "' is not a finite number";
           }
           if (!r.contains(v))
-            return s + " is out of range: expected " + r.text(unit) + (r.why.empty() ? "" : " (" + r.why + ")");
+            return s + " is out of range: expected " + r.text(unit) +
+                   (r.why.empty() ? "" : " (" + r.why + ")");
           return {};
         },
         "", "range"));

@@ -26,8 +26,8 @@ inline constexpr int exit_error = 1;
 inline constexpr int exit_bad_input = 2;
 inline constexpr int exit_undefined = 3;
 
-/// The whole of an example's main(): `return edem_examples::guarded_main("name", argc, argv, run);`.
-/// A bad argument (std::invalid_argument) is reported as "name: what" with exit code 2, any
+/// The whole of an example's main(): `return edem_examples::guarded_main("name", argc, argv,
+/// run);`. A bad argument (std::invalid_argument) is reported as "name: what" with exit code 2, any
 /// other error as "name: error: what" with exit code 1.
 template <class Run>
 int guarded_main(const char* program, int argc, char** argv, Run run) {
@@ -49,10 +49,14 @@ inline void require_input_file(const std::string& what, const std::filesystem::p
   const auto st = std::filesystem::status(path, ec);
   const std::string name = what + " '" + path.string() + "'";
   if (ec || !std::filesystem::exists(st)) throw std::invalid_argument(name + ": no such file");
-  if (std::filesystem::is_directory(st)) throw std::invalid_argument(name + ": is a directory, expected a file");
-  if (!std::filesystem::is_regular_file(st)) throw std::invalid_argument(name + ": not a regular file");
-  if (std::FILE* f = std::fopen(path.string().c_str(), "rb")) std::fclose(f);
-  else throw std::invalid_argument(name + ": cannot be read");
+  if (std::filesystem::is_directory(st))
+    throw std::invalid_argument(name + ": is a directory, expected a file");
+  if (!std::filesystem::is_regular_file(st))
+    throw std::invalid_argument(name + ": not a regular file");
+  if (std::FILE* f = std::fopen(path.string().c_str(), "rb"))
+    std::fclose(f);
+  else
+    throw std::invalid_argument(name + ": cannot be read");
 }
 
 /// Refuses an input directory `path` given as `what` that does not exist or is not one.
@@ -60,7 +64,8 @@ inline void require_input_directory(const std::string& what, const std::filesyst
   std::error_code ec;
   const std::string name = what + " '" + path.string() + "'";
   if (!std::filesystem::exists(path, ec)) throw std::invalid_argument(name + ": no such directory");
-  if (!std::filesystem::is_directory(path, ec)) throw std::invalid_argument(name + ": is not a directory");
+  if (!std::filesystem::is_directory(path, ec))
+    throw std::invalid_argument(name + ": is not a directory");
 }
 
 /// Runs `read` (reading the input file `path`), turning any failure into a refusal (exit
@@ -72,7 +77,8 @@ auto read_input(const std::string& what, const std::filesystem::path& path, Read
     return read();
   } catch (const std::exception& e) {
     const std::string msg = e.what();
-    if (msg.find(path.string()) != std::string::npos) throw std::invalid_argument(what + ": " + msg);
+    if (msg.find(path.string()) != std::string::npos)
+      throw std::invalid_argument(what + ": " + msg);
     throw std::invalid_argument(what + " '" + path.string() + "': " + msg);
   }
 }

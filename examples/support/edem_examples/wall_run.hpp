@@ -79,8 +79,8 @@ void write_vtk(const Wall& w, const std::filesystem::path& file) {
   std::vector<double> force;
   auto add_store = [&](const auto& st, int k) {
     for (std::size_t s = 0; s < st.size(); ++s) {
-      lines.push_back({static_cast<std::size_t>(st.nodes[s][0]),
-                       static_cast<std::size_t>(st.nodes[s][1])});
+      lines.push_back(
+          {static_cast<std::size_t>(st.nodes[s][0]), static_cast<std::size_t>(st.nodes[s][1])});
       kind.push_back(k);
       broken.push_back(st.broken[s] ? 1 : 0);
       force.push_back(st.force[s]);
@@ -95,7 +95,8 @@ void write_vtk(const Wall& w, const std::filesystem::path& file) {
   edem::io::vtk_polydata vtp(pt.x, 2);
   vtp.set_lines(lines);
   vtp.add_point_vectors("displacement", disp, 2);
-  vtp.add_line_ints("spring_kind", kind);  // 0 member/panel/rod, 1 nail, 2 joint axial, 3 joint shear
+  vtp.add_line_ints("spring_kind",
+                    kind);  // 0 member/panel/rod, 1 nail, 2 joint axial, 3 joint shear
   vtp.add_line_ints("broken", broken);
   vtp.add_line_scalars("force", force);
   vtp.save(file);
@@ -103,7 +104,7 @@ void write_vtk(const Wall& w, const std::filesystem::path& file) {
 
 /// The snapshot bookkeeping a resumed run continues from.
 struct snapshot_state {
-  std::vector<double> times;  ///< s, of the snapshots written (vtk/wall_0000.vtp, ...)
+  std::vector<double> times;    ///< s, of the snapshots written (vtk/wall_0000.vtp, ...)
   std::uint64_t next_step = 0;  ///< the first sample at or after this step takes the next one
   std::uint64_t last_step = std::numeric_limits<std::uint64_t>::max();  ///< of the last one
 };
@@ -116,11 +117,14 @@ class vtk_series {
   /// `every` 0: no snapshots. The ones `state` already has (a resumed run) are listed in
   /// wall.pvd again; their files are those the interrupted run wrote.
   vtk_series(const std::filesystem::path& out, int every, snapshot_state& state)
-      : m_dir(out / "vtk"), m_every(static_cast<std::uint64_t>(std::max(every, 0))), m_state(&state) {
+      : m_dir(out / "vtk"),
+        m_every(static_cast<std::uint64_t>(std::max(every, 0))),
+        m_state(&state) {
     if (m_every == 0) return;
     edem::io::ensure_directory(m_dir);
     m_pvd.emplace(out / "wall.pvd");
-    for (std::size_t k = 0; k < state.times.size(); ++k) m_pvd->add(state.times[k], m_dir / name(k));
+    for (std::size_t k = 0; k < state.times.size(); ++k)
+      m_pvd->add(state.times[k], m_dir / name(k));
   }
 
   [[nodiscard]] explicit operator bool() const { return m_every > 0; }
@@ -255,11 +259,12 @@ inline constexpr std::uint64_t min_drive_steps = 1000;
 inline void require_enough_steps(double rate_mm, std::uint64_t steps, double dt) {
   if (steps >= min_drive_steps) return;
   char msg[400];
-  std::snprintf(msg, sizeof msg,
-                "--rate-mm-per-s: %g is too fast: the drive reaches its largest displacement in %llu "
-                "steps of %.3g s, expected >= %llu (a quasi-static drive; lower the rate)",
-                rate_mm, static_cast<unsigned long long>(steps), dt,
-                static_cast<unsigned long long>(min_drive_steps));
+  std::snprintf(
+      msg, sizeof msg,
+      "--rate-mm-per-s: %g is too fast: the drive reaches its largest displacement in %llu "
+      "steps of %.3g s, expected >= %llu (a quasi-static drive; lower the rate)",
+      rate_mm, static_cast<unsigned long long>(steps), dt,
+      static_cast<unsigned long long>(min_drive_steps));
   throw std::invalid_argument(msg);
 }
 
@@ -295,11 +300,12 @@ void require_small_drag(Wall& w, double h, double rate_mm) {
   const double drag = estimated_drag(w, rate_mm * 1e-3);
   if (drag <= max_drag_fraction * drag_reference_load) return;
   char msg[500];
-  std::snprintf(msg, sizeof msg,
-                "--h: %g with --rate-mm-per-s %g: the particle-damping drag would be about %.3g kN, "
-                "more than %.0f %% of the wall's load (%.3g kN, Pmax of the default wall): the "
-                "damping, not the wall, would carry the load; lower --h or --rate-mm-per-s",
-                h, rate_mm, drag * 1e-3, max_drag_fraction * 100, drag_reference_load * 1e-3);
+  std::snprintf(
+      msg, sizeof msg,
+      "--h: %g with --rate-mm-per-s %g: the particle-damping drag would be about %.3g kN, "
+      "more than %.0f %% of the wall's load (%.3g kN, Pmax of the default wall): the "
+      "damping, not the wall, would carry the load; lower --h or --rate-mm-per-s",
+      h, rate_mm, drag * 1e-3, max_drag_fraction * 100, drag_reference_load * 1e-3);
   throw std::invalid_argument(msg);
 }
 
@@ -315,7 +321,9 @@ class run_settings {
     const auto r = std::to_chars(s.data(), s.data() + s.size(), value);
     return add(std::move(option), std::string(s.data(), r.ptr));
   }
-  run_settings& add(std::string option, int value) { return add(std::move(option), std::to_string(value)); }
+  run_settings& add(std::string option, int value) {
+    return add(std::move(option), std::to_string(value));
+  }
   run_settings& add(std::string option, std::string value) {
     m_items.emplace_back(std::move(option), std::move(value));
     return *this;
@@ -343,8 +351,10 @@ class run_settings {
     const auto note = [&](const std::string& what) { diff += (diff.empty() ? "" : ", ") + what; };
     for (const auto& [option, value] : m_items) {
       const auto* v = saved.find(option);
-      if (!v) note(option + " (not in the checkpoint)");
-      else if (*v != value) note(option + " " + *v + " (given: " + value + ")");
+      if (!v)
+        note(option + " (not in the checkpoint)");
+      else if (*v != value)
+        note(option + " " + *v + " (given: " + value + ")");
     }
     for (const auto& [option, value] : saved.m_items)
       if (!find(option)) note(option + " " + value + " (not an option of this run)");
@@ -368,7 +378,8 @@ class run_settings {
 ///
 ///     struct run_record {
 ///       std::vector<shear_wall_sample> samples;  std::vector<double> power;  double peak = 0;
-///       template <class IO> void fields(IO& io) { io.samples(samples).columns({&power}).value(peak); }
+///       template <class IO> void fields(IO& io) {
+///       io.samples(samples).columns({&power}).value(peak); }
 ///     };
 
 /// Writes a run record (see the file comment): the tag and the settings, the fields, its length.
@@ -381,9 +392,19 @@ class record_writer {
   record_writer& samples(const std::vector<shear_wall_sample>& ss) {
     m_w.put<std::uint64_t>(ss.size());
     for (const auto& s : ss)
-      m_w.put(s.step).put(s.time).put(s.displacement).put(s.angle).put(s.load).put(s.drive).put(s.drag)
-          .put(s.left_foot_v).put(s.right_foot_v).put(s.rocking).put(s.actual_angle)
-          .put(s.tie_rod_left).put(s.tie_rod_right);
+      m_w.put(s.step)
+          .put(s.time)
+          .put(s.displacement)
+          .put(s.angle)
+          .put(s.load)
+          .put(s.drive)
+          .put(s.drag)
+          .put(s.left_foot_v)
+          .put(s.right_foot_v)
+          .put(s.rocking)
+          .put(s.actual_angle)
+          .put(s.tie_rod_left)
+          .put(s.tie_rod_right);
     return *this;
   }
   /// Columns of values recorded with the samples (of the same length).
@@ -394,8 +415,17 @@ class record_writer {
   record_writer& failures(const std::vector<shear_wall_failure>& fs) {
     m_w.put<std::uint64_t>(fs.size());
     for (const auto& f : fs)
-      m_w.put(f.order).put(f.step).put(f.time).put(f.displacement).put(f.load).put(f.is_nail)
-          .put<std::uint64_t>(f.id).put(f.x).put(f.y).put(f.deformation).put_string(f.member)
+      m_w.put(f.order)
+          .put(f.step)
+          .put(f.time)
+          .put(f.displacement)
+          .put(f.load)
+          .put(f.is_nail)
+          .put<std::uint64_t>(f.id)
+          .put(f.x)
+          .put(f.y)
+          .put(f.deformation)
+          .put_string(f.member)
           .put(f.actual_angle);
     return *this;
   }
@@ -424,9 +454,13 @@ class record_reader {
  public:
   /// `bytes`: the whole record (load_checkpoint's user blob, or peek()'s).
   record_reader(std::string bytes, std::string_view tag, std::filesystem::path file)
-      : m_bytes(std::move(bytes)), m_file(std::move(file)), m_r(body(), m_file.string() + " (run record)") {
+      : m_bytes(std::move(bytes)),
+        m_file(std::move(file)),
+        m_r(body(), m_file.string() + " (run record)") {
     if (m_r.get_string("tag") != tag)
-      fail("holds no run record of this program (another example, or another version of its record)");
+      fail(
+          "holds no run record of this program (another example, or another version of its "
+          "record)");
     m_settings = run_settings::get(m_r);
   }
   record_reader(const record_reader&) = delete;
@@ -435,11 +469,13 @@ class record_reader {
   /// The record at the end of the checkpoint `file`, found without restoring a model.
   static std::string peek(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::in | std::ios::binary);
-    if (!in) throw edem::io::checkpoint_error("checkpoint '" + file.string() + "': cannot open the file");
+    if (!in)
+      throw edem::io::checkpoint_error("checkpoint '" + file.string() + "': cannot open the file");
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const auto fail = [&] {
-      throw edem::io::checkpoint_error("checkpoint '" + file.string() +
-                                       "': no run record at its end (not written by an example, or damaged)");
+      throw edem::io::checkpoint_error(
+          "checkpoint '" + file.string() +
+          "': no run record at its end (not written by an example, or damaged)");
     };
     const std::size_t size = bytes.size();
     if (size < edem::io::checkpoint_header_size + 16) fail();
@@ -526,12 +562,14 @@ class record_reader {
 
  private:
   static std::uint64_t u64_at(const std::string& bytes, std::size_t at) {
-    return edem::io::blob_reader(std::string_view(bytes).substr(at, 8)).get<std::uint64_t>("length");
+    return edem::io::blob_reader(std::string_view(bytes).substr(at, 8))
+        .get<std::uint64_t>("length");
   }
   [[nodiscard]] std::string_view body() const {
     const std::string_view b(m_bytes);
     if (b.size() < 8 || u64_at(m_bytes, b.size() - 8) != b.size() - 8)
-      throw edem::io::checkpoint_error("checkpoint '" + m_file.string() + "': run record: bad length");
+      throw edem::io::checkpoint_error("checkpoint '" + m_file.string() +
+                                       "': run record: bad length");
     return b.substr(0, b.size() - 8);
   }
 
@@ -572,10 +610,12 @@ class checkpointing {
   [[nodiscard]] bool check_resume() const {
     if (!m_resume) return true;
     if (!std::filesystem::exists(m_file))
-      throw std::invalid_argument("--resume: there is no " + m_file.string() +
-                                  " (a run with --checkpoint-every N and the same --out writes it)");
+      throw std::invalid_argument(
+          "--resume: there is no " + m_file.string() +
+          " (a run with --checkpoint-every N and the same --out writes it)");
     if (std::filesystem::exists(finished_file())) return false;
-    m_settings.require_same_as(record_reader(record_reader::peek(m_file), m_tag, m_file).settings(), m_file);
+    m_settings.require_same_as(record_reader(record_reader::peek(m_file), m_tag, m_file).settings(),
+                               m_file);
     return true;
   }
 
@@ -649,8 +689,8 @@ template <class Model>
 void report_resume(const std::filesystem::path& file, const Model& m, std::size_t samples,
                    std::size_t failures, std::size_t snapshots) {
   std::printf("resumed from %s at step %llu (t %.6g s, %zu samples, %zu failures, %zu snapshots)\n",
-              file.string().c_str(), static_cast<unsigned long long>(m.step_count()), m.time(), samples,
-              failures, snapshots);
+              file.string().c_str(), static_cast<unsigned long long>(m.step_count()), m.time(),
+              samples, failures, snapshots);
   std::fflush(stdout);
 }
 

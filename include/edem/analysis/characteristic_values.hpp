@@ -106,19 +106,26 @@ enum class ultimate_criterion {
 
 [[nodiscard]] constexpr std::string_view to_string(p0_criterion c) noexcept {
   switch (c) {
-    case p0_criterion::yield_load: return "Py";
-    case p0_criterion::ductility: return "0.2 Pu sqrt(2 mu - 1)";
-    case p0_criterion::max_load: return "2/3 Pmax";
-    case p0_criterion::specific_angle: return "P at specific angle";
+    case p0_criterion::yield_load:
+      return "Py";
+    case p0_criterion::ductility:
+      return "0.2 Pu sqrt(2 mu - 1)";
+    case p0_criterion::max_load:
+      return "2/3 Pmax";
+    case p0_criterion::specific_angle:
+      return "P at specific angle";
   }
   return "?";
 }
 
 [[nodiscard]] constexpr std::string_view to_string(ultimate_criterion c) noexcept {
   switch (c) {
-    case ultimate_criterion::load_drop: return "0.8 Pmax after the peak";
-    case ultimate_criterion::ultimate_angle: return "ultimate angle limit";
-    case ultimate_criterion::end_of_curve: return "end of curve (before the limit)";
+    case ultimate_criterion::load_drop:
+      return "0.8 Pmax after the peak";
+    case ultimate_criterion::ultimate_angle:
+      return "ultimate angle limit";
+    case ultimate_criterion::end_of_curve:
+      return "end of curve (before the limit)";
   }
   return "?";
 }
@@ -155,11 +162,11 @@ struct characteristic_values {
   double K = 0.0;        ///< N/m, initial stiffness Py / dy
 
   // Ultimate and equal-area bilinear
-  double du = 0.0;                                       ///< m, ultimate displacement
-  double gamma_u = 0.0;                                  ///< rad, du / height
+  double du = 0.0;                                             ///< m, ultimate displacement
+  double gamma_u = 0.0;                                        ///< rad, du / height
   ultimate_criterion du_from = ultimate_criterion::load_drop;  ///< how du was found
   bool cut_at_ultimate_angle = false;  ///< the record went beyond ultimate_angle * height
-  double area = 0.0;     ///< J (N m), area S under the curve from 0 to du
+  double area = 0.0;                   ///< J (N m), area S under the curve from 0 to du
   double Pu = 0.0;       ///< N, plateau of the equal-area perfectly elasto-plastic bilinear
   double dv = 0.0;       ///< m, its yield displacement Pu / K
   double gamma_v = 0.0;  ///< rad, dv / height
@@ -167,18 +174,18 @@ struct characteristic_values {
   double Ds = 0.0;       ///< -, structural characteristic factor 1 / sqrt(2 mu - 1)
 
   // Loads at given angles
-  double P_specific = 0.0;         ///< N, load at specific_angle (the P0 candidate)
-  std::optional<double> P_1_150;   ///< N, load at 1/150 rad; empty if the curve stops before
-  std::optional<double> P_1_120;   ///< N, load at 1/120 rad; empty if the curve stops before
+  double P_specific = 0.0;        ///< N, load at specific_angle (the P0 candidate)
+  std::optional<double> P_1_150;  ///< N, load at 1/150 rad; empty if the curve stops before
+  std::optional<double> P_1_120;  ///< N, load at 1/120 rad; empty if the curve stops before
 
   // Short-term allowable shear and wall ratio
-  double P0_yield = 0.0;      ///< N, candidate Py
-  double P0_ductility = 0.0;  ///< N, candidate 0.2 Pu sqrt(2 mu - 1)
-  double P0_max_load = 0.0;   ///< N, candidate 2/3 Pmax
-  double P0_specific = 0.0;   ///< N, candidate P_specific
-  double P0 = 0.0;            ///< N, alpha * min of the four candidates
+  double P0_yield = 0.0;                            ///< N, candidate Py
+  double P0_ductility = 0.0;                        ///< N, candidate 0.2 Pu sqrt(2 mu - 1)
+  double P0_max_load = 0.0;                         ///< N, candidate 2/3 Pmax
+  double P0_specific = 0.0;                         ///< N, candidate P_specific
+  double P0 = 0.0;                                  ///< N, alpha * min of the four candidates
   p0_criterion P0_from = p0_criterion::yield_load;  ///< the smallest candidate
-  double wall_ratio = 0.0;    ///< -, P0 / (base_shear_per_length * length)
+  double wall_ratio = 0.0;                          ///< -, P0 / (base_shear_per_length * length)
 };
 
 namespace detail::wall_evaluation_impl {
@@ -213,8 +220,8 @@ inline void validate_options(const wall_evaluation_options& o) {
   require_positive_option("base_shear_per_length", o.base_shear_per_length);
   if (o.specific_angle > o.ultimate_angle) {
     fail_argument("options.specific_angle = " + number(o.specific_angle) +
-                  " rad: expected at most options.ultimate_angle = " +
-                  number(o.ultimate_angle) + " rad (the curve is evaluated up to that limit)");
+                  " rad: expected at most options.ultimate_angle = " + number(o.ultimate_angle) +
+                  " rad (the curve is evaluated up to that limit)");
   }
   const double limit = o.ultimate_angle * o.height;
   const double ratio_base = o.base_shear_per_length * o.length;
@@ -268,8 +275,7 @@ struct polyline {
   bool cut = false;       ///< samples beyond the limit were dropped
 };
 
-inline polyline build_polyline(std::span<const double> d, std::span<const double> p,
-                               double limit) {
+inline polyline build_polyline(std::span<const double> d, std::span<const double> p, double limit) {
   polyline c;
   c.x.reserve(d.size() + 2);
   c.y.reserve(d.size() + 2);
@@ -372,7 +378,7 @@ inline void require_finite_result(const char* name, double v) {
   impl::validate_options(options);
   impl::validate_curve(displacement, load);
 
-  const double H = options.height;                   // m
+  const double H = options.height;                    // m
   const double d_limit = options.ultimate_angle * H;  // m
   const impl::polyline c = impl::build_polyline(displacement, load, d_limit);
   const std::size_t n = c.x.size();
@@ -408,18 +414,22 @@ inline void require_finite_result(const char* name, double v) {
   const double s1 = (P04 - P01) / (r.d_04 - r.d_01);  // N/m
   const double s2 = (P09 - P04) / (r.d_09 - r.d_04);  // N/m
   if (!(std::isfinite(s1) && s1 > 0.0)) {
-    impl::fail_domain("line I slope = " + number(s1) + " N/m (0.1 Pmax at " + number(r.d_01) +
-                      " m, 0.4 Pmax at " + number(r.d_04) +
-                      " m): expected a finite positive slope (the two points coincide, or the slope overflows)");
+    impl::fail_domain(
+        "line I slope = " + number(s1) + " N/m (0.1 Pmax at " + number(r.d_01) +
+        " m, 0.4 Pmax at " + number(r.d_04) +
+        " m): expected a finite positive slope (the two points coincide, or the slope overflows)");
   }
   if (!(std::isfinite(s2) && s2 > 0.0)) {
-    impl::fail_domain("line II slope = " + number(s2) + " N/m (0.4 Pmax at " + number(r.d_04) +
-                      " m, 0.9 Pmax at " + number(r.d_09) +
-                      " m): expected a finite positive slope (the two points coincide, or the slope overflows)");
+    impl::fail_domain(
+        "line II slope = " + number(s2) + " N/m (0.4 Pmax at " + number(r.d_04) +
+        " m, 0.9 Pmax at " + number(r.d_09) +
+        " m): expected a finite positive slope (the two points coincide, or the slope overflows)");
   }
   if (!(s1 - s2 > 1e-9 * s1)) {
-    impl::fail_domain("line I slope s1 = " + number(s1) + " N/m is not steeper than line II "
-                      "slope s2 = " + number(s2) +
+    impl::fail_domain("line I slope s1 = " + number(s1) +
+                      " N/m is not steeper than line II "
+                      "slope s2 = " +
+                      number(s2) +
                       " N/m: expected s1 > s2; the curve has no yield knee (straight or "
                       "concave-up start), Py is undefined");
   }
@@ -442,8 +452,8 @@ inline void require_finite_result(const char* name, double v) {
   r.d_I_III = (c3 - P01 + s1 * r.d_01) / (s1 - s2);
   double Py = c3 + s2 * r.d_I_III;
   if (!(std::isfinite(Py) && Py > 0.0 && Py <= r.Pmax * (1.0 + 1e-9))) {
-    impl::fail_domain("Py = " + number(Py) + " N (lines I and III meet at " +
-                      number(r.d_I_III) + " m): expected 0 < Py <= Pmax = " + number(r.Pmax) +
+    impl::fail_domain("Py = " + number(Py) + " N (lines I and III meet at " + number(r.d_I_III) +
+                      " m): expected 0 < Py <= Pmax = " + number(r.Pmax) +
                       " N; the yield point is off the curve");
   }
   Py = std::min(Py, r.Pmax);  // rounding only (checked above)
@@ -475,7 +485,7 @@ inline void require_finite_result(const char* name, double v) {
   } else {
     r.du = c.x[n - 1];
     r.du_from = (c.cut || c.x[n - 1] >= d_limit) ? ultimate_criterion::ultimate_angle
-                                                  : ultimate_criterion::end_of_curve;
+                                                 : ultimate_criterion::end_of_curve;
   }
   impl::require_finite_result("du", r.du);
 
@@ -487,7 +497,7 @@ inline void require_finite_result(const char* name, double v) {
                       number(r.du) + " m): expected > 0");
   }
   const double elastic = 2.0 * r.area / r.K;  // m^2
-  const double disc = r.du * r.du - elastic;   // m^2
+  const double disc = r.du * r.du - elastic;  // m^2
   if (!(std::isfinite(disc) && disc >= 0.0)) {
     impl::fail_domain("du^2 - 2 S / K = " + number(r.du * r.du) + " - " + number(elastic) +
                       " m^2 = " + number(disc) +

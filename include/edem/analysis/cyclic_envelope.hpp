@@ -51,8 +51,8 @@ struct cyclic_envelope_options {
 
 /// Both sides of a cyclic record's first-cycle envelope, each as a positive curve.
 struct cyclic_envelope {
-  curve positive;   ///< (d, P) for d > 0, from (0, 0)
-  curve negative;   ///< (-d, -P) for d < 0, mirrored, from (0, 0)
+  curve positive;                         ///< (d, P) for d > 0, from (0, 0)
+  curve negative;                         ///< (-d, -P) for d < 0, mirrored, from (0, 0)
   std::size_t first_cycles_positive = 0;  ///< excursions that contributed
   std::size_t first_cycles_negative = 0;
 };
@@ -155,8 +155,8 @@ struct cyclic_characteristic_values {
 
 /// Work between times t0 <= t1 [s] from a cumulative work record W over sample times `time`
 /// (non-decreasing), W interpolated linearly in time, clamped to the record's ends.
-[[nodiscard]] inline double work_between(std::span<const double> time,
-                                         std::span<const double> work, double t0, double t1) {
+[[nodiscard]] inline double work_between(std::span<const double> time, std::span<const double> work,
+                                         double t0, double t1) {
   if (time.size() != work.size() || time.empty())
     throw std::invalid_argument("edem::work_between: time has " + std::to_string(time.size()) +
                                 " samples and work " + std::to_string(work.size()) +
@@ -164,8 +164,7 @@ struct cyclic_characteristic_values {
   if (!(std::isfinite(t0) && std::isfinite(t1) && t0 <= t1))
     throw std::invalid_argument("edem::work_between: interval [" +
                                 detail::envelope_impl::number(t0) + ", " +
-                                detail::envelope_impl::number(t1) +
-                                "]: expected finite t0 <= t1");
+                                detail::envelope_impl::number(t1) + "]: expected finite t0 <= t1");
   const auto at = [&](double t) {
     if (t <= time.front()) return work.front();
     if (t >= time.back()) return work.back();

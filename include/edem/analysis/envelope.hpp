@@ -47,9 +47,9 @@ inline void validate(std::span<const double> displacement, std::span<const doubl
                      const char* function) {
   const std::string where = std::string("edem::") + function + ": ";
   if (displacement.size() != load.size()) {
-    throw std::invalid_argument(where + "displacement has " +
-                                std::to_string(displacement.size()) + " samples but load has " +
-                                std::to_string(load.size()) + ": expected the same length");
+    throw std::invalid_argument(where + "displacement has " + std::to_string(displacement.size()) +
+                                " samples but load has " + std::to_string(load.size()) +
+                                ": expected the same length");
   }
   if (displacement.empty()) {
     throw std::invalid_argument(where + "0 samples: expected at least 1");

@@ -50,11 +50,11 @@ namespace edem {
 
 /// A fitted lognormal fragility curve.
 struct lognormal_fragility {
-  double median = 0;          ///< theta, in the intensity's unit
-  double dispersion = 0;      ///< beta, - (standard deviation of ln IM at collapse)
-  double log_likelihood = 0;  ///< at the estimate
+  double median = 0;                 ///< theta, in the intensity's unit
+  double dispersion = 0;             ///< beta, - (standard deviation of ln IM at collapse)
+  double log_likelihood = 0;         ///< at the estimate
   bool dispersion_at_bound = false;  ///< beta stopped at its bound (perfectly separated data)
-  int iterations = 0;         ///< of the search
+  int iterations = 0;                ///< of the search
   [[nodiscard]] double probability(double im) const;
 };
 
@@ -79,10 +79,12 @@ inline constexpr double max_dispersion = 10.0;
 /// ln Phi(u), accurate in the far lower tail (asymptotic series below u = -37, where erfc
 /// underflows).
 inline double log_phi(double u) {
-  if (u == -std::numeric_limits<double>::infinity()) return -std::numeric_limits<double>::infinity();
+  if (u == -std::numeric_limits<double>::infinity())
+    return -std::numeric_limits<double>::infinity();
   if (u >= -37.0) return std::log(0.5 * std::erfc(-u / std::numbers::sqrt2));
   const double u2 = u * u;
-  return -0.5 * u2 - std::log(-u) - 0.5 * std::log(2 * std::numbers::pi) + std::log1p(-1 / u2 + 3 / (u2 * u2));
+  return -0.5 * u2 - std::log(-u) - 0.5 * std::log(2 * std::numbers::pi) +
+         std::log1p(-1 / u2 + 3 / (u2 * u2));
 }
 
 /// ln(Phi(b) - Phi(a)) for a < b (either may be infinite), without cancellation in the tails.
@@ -96,7 +98,8 @@ inline double log_phi_interval(double a, double b) {
     return hi + std::log1p(-std::exp(lo - hi));
   }
   // a <= 0 <= b: the probability is at least that of [a, b] around 0, no tail cancellation
-  const double p = 1 - 0.5 * std::erfc(b / std::numbers::sqrt2) - 0.5 * std::erfc(-a / std::numbers::sqrt2);
+  const double p =
+      1 - 0.5 * std::erfc(b / std::numbers::sqrt2) - 0.5 * std::erfc(-a / std::numbers::sqrt2);
   return std::log(p);
 }
 
@@ -104,17 +107,25 @@ inline double log_phi_interval(double a, double b) {
 /// contraction 1/2, shrink 1/2) until the simplex spans less than 1e-11 in each coordinate
 /// and 1e-14 in f (relative), or 20000 iterations.
 template <class F>
-std::array<double, 2> nelder_mead(const F& f, std::array<double, 2> start, std::array<double, 2> step, int& iterations) {
+std::array<double, 2> nelder_mead(const F& f, std::array<double, 2> start,
+                                  std::array<double, 2> step, int& iterations) {
   using P = std::array<double, 2>;
   std::array<P, 3> x{start, P{start[0] + step[0], start[1]}, P{start[0], start[1] + step[1]}};
   std::array<double, 3> fx{f(x[0]), f(x[1]), f(x[2])};
-  const auto lerp = [](const P& a, const P& b, double t) { return P{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])}; };
+  const auto lerp = [](const P& a, const P& b, double t) {
+    return P{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])};
+  };
   for (iterations = 0; iterations < 20000; ++iterations) {
     std::array<int, 3> o{0, 1, 2};
-    std::sort(o.begin(), o.end(), [&](int i, int j) { return fx[static_cast<std::size_t>(i)] < fx[static_cast<std::size_t>(j)]; });
-    const auto b = static_cast<std::size_t>(o[0]), m = static_cast<std::size_t>(o[1]), w = static_cast<std::size_t>(o[2]);
-    const double span0 = std::max({x[0][0], x[1][0], x[2][0]}) - std::min({x[0][0], x[1][0], x[2][0]});
-    const double span1 = std::max({x[0][1], x[1][1], x[2][1]}) - std::min({x[0][1], x[1][1], x[2][1]});
+    std::sort(o.begin(), o.end(), [&](int i, int j) {
+      return fx[static_cast<std::size_t>(i)] < fx[static_cast<std::size_t>(j)];
+    });
+    const auto b = static_cast<std::size_t>(o[0]), m = static_cast<std::size_t>(o[1]),
+               w = static_cast<std::size_t>(o[2]);
+    const double span0 =
+        std::max({x[0][0], x[1][0], x[2][0]}) - std::min({x[0][0], x[1][0], x[2][0]});
+    const double span1 =
+        std::max({x[0][1], x[1][1], x[2][1]}) - std::min({x[0][1], x[1][1], x[2][1]});
     if (span0 < 1e-11 && span1 < 1e-11 && std::isfinite(fx[w]) &&
         fx[w] - fx[b] <= 1e-14 * (1 + std::abs(fx[b])))
       break;
@@ -124,8 +135,13 @@ std::array<double, 2> nelder_mead(const F& f, std::array<double, 2> start, std::
     if (fr < fx[b]) {
       const P e = lerp(x[w], c, 3.0);
       const double fe = f(e);
-      if (fe < fr) { x[w] = e; fx[w] = fe; }
-      else { x[w] = r; fx[w] = fr; }
+      if (fe < fr) {
+        x[w] = e;
+        fx[w] = fe;
+      } else {
+        x[w] = r;
+        fx[w] = fr;
+      }
     } else if (fr < fx[m]) {
       x[w] = r;
       fx[w] = fr;
@@ -153,7 +169,8 @@ std::array<double, 2> nelder_mead(const F& f, std::array<double, 2> start, std::
 /// Maximises loglik(mu, beta) over mu = ln theta in [mu_lo, mu_hi] and beta in
 /// [min_dispersion, max_dispersion].
 template <class L>
-lognormal_fragility maximise(const L& loglik, double mu0, double beta0, double mu_lo, double mu_hi) {
+lognormal_fragility maximise(const L& loglik, double mu0, double beta0, double mu_lo,
+                             double mu_hi) {
   const double t_lo = std::log(min_dispersion), t_hi = std::log(max_dispersion);
   const auto f = [&](const std::array<double, 2>& p) {
     const double mu = std::clamp(p[0], mu_lo, mu_hi), t = std::clamp(p[1], t_lo, t_hi);
@@ -163,7 +180,8 @@ lognormal_fragility maximise(const L& loglik, double mu0, double beta0, double m
     return std::isnan(l) ? std::numeric_limits<double>::infinity() : -l + 1e3 * pen;
   };
   lognormal_fragility r;
-  const auto p = nelder_mead(f, {mu0, std::log(std::clamp(beta0, 0.05, 2.0))}, {0.3, 0.3}, r.iterations);
+  const auto p =
+      nelder_mead(f, {mu0, std::log(std::clamp(beta0, 0.05, 2.0))}, {0.3, 0.3}, r.iterations);
   const double mu = std::clamp(p[0], mu_lo, mu_hi), t = std::clamp(p[1], t_lo, t_hi);
   r.median = std::exp(mu);
   r.dispersion = std::exp(t);
@@ -172,7 +190,8 @@ lognormal_fragility maximise(const L& loglik, double mu0, double beta0, double m
   // Perfectly separated data: the likelihood rises towards beta -> 0 but reaches its
   // supremum to double precision already at a finite beta, where the search may stop. No
   // beta is then better supported than the bound.
-  if (const double lb = loglik(mu, min_dispersion); lb >= r.log_likelihood - 1e-12 * (1 + std::abs(r.log_likelihood))) {
+  if (const double lb = loglik(mu, min_dispersion);
+      lb >= r.log_likelihood - 1e-12 * (1 + std::abs(r.log_likelihood))) {
     r.dispersion = min_dispersion;
     r.log_likelihood = lb;
     r.dispersion_at_bound = true;
@@ -214,7 +233,8 @@ inline double lognormal_fragility::probability(double im) const {
   std::size_t n = 0, collapsed = 0, bounded_below = 0;
   for (std::size_t k = 0; k < c.size(); ++k) {
     const std::string w = "collapse capacity interval " + std::to_string(k);
-    detail::require(std::isfinite(c[k].lower) && c[k].lower >= 0, w + " lower", c[k].lower, "a finite value >= 0");
+    detail::require(std::isfinite(c[k].lower) && c[k].lower >= 0, w + " lower", c[k].lower,
+                    "a finite value >= 0");
     detail::require(c[k].upper > c[k].lower && !std::isnan(c[k].upper), w + " upper", c[k].upper,
                     "> lower (" + detail::show(c[k].lower) + "), or infinity");
     for (const double x : {c[k].lower, c[k].upper})
@@ -225,22 +245,27 @@ inline double lognormal_fragility::probability(double im) const {
     if (std::isfinite(c[k].upper)) ++collapsed;
     if (c[k].lower > 0) ++bounded_below;
     // a representative point per record for the start: the geometric middle of the bracket
-    const double mid = c[k].lower > 0 && std::isfinite(c[k].upper) ? std::sqrt(c[k].lower * c[k].upper)
-                       : c[k].lower > 0                             ? c[k].lower
-                                                                    : c[k].upper;
+    const double mid = c[k].lower > 0 && std::isfinite(c[k].upper)
+                           ? std::sqrt(c[k].lower * c[k].upper)
+                       : c[k].lower > 0 ? c[k].lower
+                                        : c[k].upper;
     sum += std::log(mid);
     ++n;
   }
   if (collapsed == 0)
-    throw std::domain_error("fragility fit: no record collapsed, the median is not determined (scale higher)");
+    throw std::domain_error(
+        "fragility fit: no record collapsed, the median is not determined (scale higher)");
   if (bounded_below == 0)
-    throw std::domain_error("fragility fit: every record collapsed at its lowest intensity, the median is not "
-                            "determined (scale lower)");
+    throw std::domain_error(
+        "fragility fit: every record collapsed at its lowest intensity, the median is not "
+        "determined (scale lower)");
   const auto loglik = [&](double mu, double beta) {
     double l = 0;
     for (const auto& ci : c) {
-      const double a = ci.lower > 0 ? (std::log(ci.lower) - mu) / beta : -std::numeric_limits<double>::infinity();
-      const double b = std::isfinite(ci.upper) ? (std::log(ci.upper) - mu) / beta : std::numeric_limits<double>::infinity();
+      const double a = ci.lower > 0 ? (std::log(ci.lower) - mu) / beta
+                                    : -std::numeric_limits<double>::infinity();
+      const double b = std::isfinite(ci.upper) ? (std::log(ci.upper) - mu) / beta
+                                               : std::numeric_limits<double>::infinity();
       l += fi::log_phi_interval(a, b);
     }
     return l;
@@ -263,8 +288,10 @@ inline double lognormal_fragility::probability(double im) const {
     sum += std::log(t[k].im);
     yes += t[k].collapsed ? 1 : 0;
   }
-  if (yes == 0) throw std::domain_error("fragility fit: no run collapsed, the median is not determined");
-  if (yes == t.size()) throw std::domain_error("fragility fit: every run collapsed, the median is not determined");
+  if (yes == 0)
+    throw std::domain_error("fragility fit: no run collapsed, the median is not determined");
+  if (yes == t.size())
+    throw std::domain_error("fragility fit: every run collapsed, the median is not determined");
   const auto loglik = [&](double mu, double beta) {
     double l = 0;
     for (const auto& r : t) {
@@ -273,7 +300,8 @@ inline double lognormal_fragility::probability(double im) const {
     }
     return l;
   };
-  return fi::maximise(loglik, sum / static_cast<double>(t.size()), 0.4, std::log(lo) - 10, std::log(hi) + 10);
+  return fi::maximise(loglik, sum / static_cast<double>(t.size()), 0.4, std::log(lo) - 10,
+                      std::log(hi) + 10);
 }
 
 }  // namespace edem

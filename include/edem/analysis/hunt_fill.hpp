@@ -50,11 +50,12 @@ inline void validate(const hunt_fill_options& o) {
   detail::require_positive("hunt-and-fill first level", o.first);
   detail::require_positive("hunt-and-fill step", o.step);
   detail::require_non_negative("hunt-and-fill step increase", o.step_increase);
-  detail::require(o.max_runs >= 1 && o.max_runs <= 1000, "hunt-and-fill max runs", o.max_runs, "1..1000");
-  detail::require(std::isfinite(o.tolerance) && o.tolerance > 0 && o.tolerance < 1, "hunt-and-fill tolerance",
-                  o.tolerance, "in (0, 1)");
-  detail::require(std::isfinite(o.fill_tolerance) && o.fill_tolerance > 0, "hunt-and-fill fill tolerance",
-                  o.fill_tolerance, "a finite value > 0");
+  detail::require(o.max_runs >= 1 && o.max_runs <= 1000, "hunt-and-fill max runs", o.max_runs,
+                  "1..1000");
+  detail::require(std::isfinite(o.tolerance) && o.tolerance > 0 && o.tolerance < 1,
+                  "hunt-and-fill tolerance", o.tolerance, "in (0, 1)");
+  detail::require(std::isfinite(o.fill_tolerance) && o.fill_tolerance > 0,
+                  "hunt-and-fill fill tolerance", o.fill_tolerance, "a finite value > 0");
 }
 
 /// The next level to run after `runs` (in the order run), or nothing when the record is done

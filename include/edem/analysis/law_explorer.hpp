@@ -53,7 +53,8 @@ law_curve<S> drive_law(const typename Law::template params<S>& p, std::span<cons
     if (!broken && r.broken) out.broken_at = k;
     const bool now_broken = out.broken_at != law_curve<S>::npos;
     out.force.push_back(now_broken ? S(0) : r.force);
-    if constexpr (LawWithEnergy<Law, S>) out.energy.push_back(now_broken ? S(0) : Law::energy(p, st, d[k]));
+    if constexpr (LawWithEnergy<Law, S>)
+      out.energy.push_back(now_broken ? S(0) : Law::energy(p, st, d[k]));
   }
   return out;
 }

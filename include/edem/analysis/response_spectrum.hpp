@@ -38,12 +38,12 @@ namespace edem {
 
 /// Time history of a linear SDOF under a record: at the record's sample times.
 struct sdof_response {
-  std::vector<double> time;          ///< s (the record's)
-  std::vector<double> displacement;  ///< m, relative
-  std::vector<double> velocity;      ///< m/s, relative
-  double peak_displacement = 0;      ///< m, max |u| (incl. substeps)
-  double time_of_peak = 0;           ///< s
-  double peak_velocity = 0;          ///< m/s, max |u'| (incl. substeps)
+  std::vector<double> time;               ///< s (the record's)
+  std::vector<double> displacement;       ///< m, relative
+  std::vector<double> velocity;           ///< m/s, relative
+  double peak_displacement = 0;           ///< m, max |u| (incl. substeps)
+  double time_of_peak = 0;                ///< s
+  double peak_velocity = 0;               ///< m/s, max |u'| (incl. substeps)
   double peak_absolute_acceleration = 0;  ///< m/s^2, max |u'' + a_g| (incl. substeps)
 };
 
@@ -68,8 +68,10 @@ inline coefficients make(double w, double z, double h) {
   c.a22 = e * (cs - z / s1 * sn);
   // Chopra Table 5.2.1 C, D, C', D' for a unit load ramp; p = -a_g, so B = -(C, D) / k-scaled
   const double C = (2 * z / (w * h) +
-                    e * (((1 - 2 * z * z) / (wd * h) - z / s1) * sn - (1 + 2 * z / (w * h)) * cs)) / k;
-  const double Dc = (1 - 2 * z / (w * h) + e * ((2 * z * z - 1) / (wd * h) * sn + 2 * z / (w * h) * cs)) / k;
+                    e * (((1 - 2 * z * z) / (wd * h) - z / s1) * sn - (1 + 2 * z / (w * h)) * cs)) /
+                   k;
+  const double Dc =
+      (1 - 2 * z / (w * h) + e * ((2 * z * z - 1) / (wd * h) * sn + 2 * z / (w * h) * cs)) / k;
   const double Cp = (-1 / h + e * ((w / s1 + z / (h * s1)) * sn + cs / h)) / k;
   const double Dp = (1 - e * (z / s1 * sn + cs)) / (k * h);
   c.b11 = -C;
@@ -134,18 +136,19 @@ inline coefficients make(double w, double z, double h) {
 
 /// One ordinate of a response spectrum.
 struct spectrum_point {
-  double period = 0;  ///< s
-  double D = 0;       ///< m, peak relative displacement
-  double PSV = 0;     ///< m/s, w D
-  double PSA = 0;     ///< m/s^2, w^2 D
+  double period = 0;                      ///< s
+  double D = 0;                           ///< m, peak relative displacement
+  double PSV = 0;                         ///< m/s, w D
+  double PSA = 0;                         ///< m/s^2, w^2 D
   double peak_absolute_acceleration = 0;  ///< m/s^2
   double peak_relative_velocity = 0;      ///< m/s
 };
 
 /// Response spectrum of the record over `periods` [s] (each >= 0; T = 0: the rigid limit) at
 /// damping ratio zeta in [0, 1).
-[[nodiscard]] inline std::vector<spectrum_point> response_spectrum(
-    const loading::ground_motion& g, std::span<const double> periods, double zeta) {
+[[nodiscard]] inline std::vector<spectrum_point> response_spectrum(const loading::ground_motion& g,
+                                                                   std::span<const double> periods,
+                                                                   double zeta) {
   loading::validate(g);
   detail::require(!periods.empty(), "response spectrum period count", periods.size(), ">= 1");
   std::vector<spectrum_point> out;

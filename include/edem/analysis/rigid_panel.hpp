@@ -50,13 +50,13 @@ struct rigid_panel_nail {
 
 /// The racking curve of the rigid-panel model.
 struct rigid_panel_curve {
-  std::vector<double> angle;  ///< rad, gamma
-  std::vector<double> load;   ///< N, V
-  std::vector<std::size_t> failed;     ///< nail indices in the order they broke
-  std::vector<double> failure_angle;   ///< rad, gamma at each failure
-  std::vector<double> slip;            ///< m, each nail's slip |s_k| at the end (or at fracture)
-  double peak_load = 0;   ///< N
-  double peak_angle = 0;  ///< rad
+  std::vector<double> angle;          ///< rad, gamma
+  std::vector<double> load;           ///< N, V
+  std::vector<std::size_t> failed;    ///< nail indices in the order they broke
+  std::vector<double> failure_angle;  ///< rad, gamma at each failure
+  std::vector<double> slip;           ///< m, each nail's slip |s_k| at the end (or at fracture)
+  double peak_load = 0;               ///< N
+  double peak_angle = 0;              ///< rad
 };
 
 /// Racks the frame from gamma = 0 to `max_angle` [rad] in steps of `step` [rad].
@@ -87,9 +87,12 @@ rigid_panel_curve rigid_panel_racking(const std::vector<rigid_panel_nail>& nails
 
   const auto frame_disp = [&](const rigid_panel_nail& nl, double gamma) -> Eigen::Vector2d {
     switch (nl.member) {
-      case 0: return {0.0, 0.0};
-      case 1: return {gamma * height, 0.0};
-      default: return {gamma * nl.y, 0.0};
+      case 0:
+        return {0.0, 0.0};
+      case 1:
+        return {gamma * height, 0.0};
+      default:
+        return {gamma * nl.y, 0.0};
     }
   };
   const auto slip = [&](const rigid_panel_nail& nl, double gamma, const v3& q) {

@@ -19,8 +19,8 @@
 ///
 ///     Ks = 2 E I / (L1 + L2)        (L1, L2: its two segments; = E I / L when uniform)
 ///
-/// which is E I / L (docs/method.md section 3.4) for a uniform chain. Why the mean of the arms: the spring
-/// lumps the bending energy of its tributary length (L1 + L2)/2, where the curvature is
+/// which is E I / L (docs/method.md section 3.4) for a uniform chain. Why the mean of the arms: the
+/// spring lumps the bending energy of its tributary length (L1 + L2)/2, where the curvature is
 /// kappa = theta / ((L1 + L2)/2), so E I kappa^2 (L1 + L2)/4 = Ks theta^2 / 2. Alternatively
 /// `kb` > 0 gives the paper's calibrated form `Ks = kb * MOE` at every interior particle
 /// (kb [m^3] belongs to the spacing it was calibrated for: use it with uniform chains).
@@ -85,7 +85,7 @@ struct rectangular_section {
   S width;  ///< m, b (out of the model's plane)
   S depth;  ///< m, h (in the plane: the bending depth)
 
-  [[nodiscard]] S area() const { return width * depth; }                          ///< m^2
+  [[nodiscard]] S area() const { return width * depth; }                             ///< m^2
   [[nodiscard]] S inertia() const { return width * depth * depth * depth / S(12); }  ///< m^4
 };
 
@@ -98,31 +98,31 @@ struct frame_member_spec {
   S depth = S(0);                       ///< m, section depth h (in plane, bending)
   S moe = S(0);                         ///< Pa, modulus of elasticity E
   S density = S(0);                     ///< kg/m^3
-  S spacing = S(0);    ///< m, largest particle spacing (0: use `segments`)
-  int segments = 0;    ///< number of equal segments (0: use `spacing`)
-  S kb = S(0);         ///< m^3, calibrated Ks = kb * MOE; 0: Ks = 2 E I / (L1 + L2)
+  S spacing = S(0);                     ///< m, largest particle spacing (0: use `segments`)
+  int segments = 0;                     ///< number of equal segments (0: use `spacing`)
+  S kb = S(0);                     ///< m^3, calibrated Ks = kb * MOE; 0: Ks = 2 E I / (L1 + L2)
   std::vector<vec<S, 2>> through;  ///< m, points on the axis that must be particles
   index_t start_node = no_node;    ///< existing particle to use as the first node
   index_t end_node = no_node;      ///< existing particle to use as the last node
-  S tolerance = S(1e-6);  ///< m, how far a `through` point or reused particle may be off
+  S tolerance = S(1e-6);           ///< m, how far a `through` point or reused particle may be off
 };
 
 /// What was built. Indices of springs refer to the model's stores of the two spring types.
 template <class S>
 struct frame_member {
-  std::vector<index_t> nodes;                 ///< particles from start to end
-  std::vector<S> stations;                    ///< m, distance of each node from `start`
-  std::vector<std::size_t> normal_springs;    ///< segment k joins nodes[k], nodes[k+1]
+  std::vector<index_t> nodes;                   ///< particles from start to end
+  std::vector<S> stations;                      ///< m, distance of each node from `start`
+  std::vector<std::size_t> normal_springs;      ///< segment k joins nodes[k], nodes[k+1]
   std::vector<std::size_t> rotational_springs;  ///< spring k has vertex nodes[k+1]
-  std::vector<S> kn;                          ///< N/m, stiffness of each normal spring
-  std::vector<S> ks;                          ///< N m/rad, stiffness of each rotational spring
-  rectangular_section<S> section{};           ///< m
-  S moe{};                                    ///< Pa
-  S density{};                                ///< kg/m^3
-  S length{};                                 ///< m
-  S mass{};                                   ///< kg, rho A length (added to the particles)
-  vec<S, 2> start = vec<S, 2>::Zero();        ///< m
-  vec<S, 2> axis = vec<S, 2>::Zero();         ///< -, unit vector from start to end
+  std::vector<S> kn;                            ///< N/m, stiffness of each normal spring
+  std::vector<S> ks;                            ///< N m/rad, stiffness of each rotational spring
+  rectangular_section<S> section{};             ///< m
+  S moe{};                                      ///< Pa
+  S density{};                                  ///< kg/m^3
+  S length{};                                   ///< m
+  S mass{};                                     ///< kg, rho A length (added to the particles)
+  vec<S, 2> start = vec<S, 2>::Zero();          ///< m
+  vec<S, 2> axis = vec<S, 2>::Zero();           ///< -, unit vector from start to end
 
   [[nodiscard]] S area() const { return section.area(); }        ///< m^2
   [[nodiscard]] S inertia() const { return section.inertia(); }  ///< m^4
@@ -207,7 +207,8 @@ template <class Normal = spring<axial, linear>, class Rotational = spring<angula
 frame_member<typename Model::scalar> add_frame_member(
     Model& m, const frame_member_spec<typename Model::scalar>& spec) {
   using S = typename Model::scalar;
-  static_assert(Model::dim == 2, "edem::build::add_frame_member: frame members are planar (D == 2)");
+  static_assert(Model::dim == 2,
+                "edem::build::add_frame_member: frame members are planar (D == 2)");
   using edem::detail::require;
   using edem::detail::require_positive;
   using edem::detail::show;
@@ -250,13 +251,13 @@ frame_member<typename Model::scalar> add_frame_member(
                 ") or no_node");
     const S off = (m.particles().position(i) - at).norm();
     require(off <= spec.tolerance, what, i,
-            "a particle at " + show(at) + " (it is at " + show(m.particles().position(i)) +
-                ", " + show(off) + " m away)");
+            "a particle at " + show(at) + " (it is at " + show(m.particles().position(i)) + ", " +
+                show(off) + " m away)");
   };
   check_reused(spec.start_node, spec.start, "frame member start_node");
   check_reused(spec.end_node, spec.end, "frame member end_node");
-  require(spec.start_node == no_node || spec.start_node != spec.end_node,
-          "frame member end_node", spec.end_node, "a particle other than start_node");
+  require(spec.start_node == no_node || spec.start_node != spec.end_node, "frame member end_node",
+          spec.end_node, "a particle other than start_node");
 
   frame_member<S> out;
   out.section = {spec.width, spec.depth};
@@ -284,7 +285,8 @@ frame_member<typename Model::scalar> add_frame_member(
     const int n = spec.segments;
     for (int j = 0; j <= n; ++j) st.push_back(length * static_cast<S>(j) / static_cast<S>(n));
     for (const S s : key) {
-      const auto j = static_cast<long>(std::lround(static_cast<double>(s / length * static_cast<S>(n))));
+      const auto j =
+          static_cast<long>(std::lround(static_cast<double>(s / length * static_cast<S>(n))));
       using std::abs;
       require(abs(st[static_cast<std::size_t>(j)] - s) <= spec.tolerance,
               "frame member through point station [m]", s,
@@ -309,8 +311,8 @@ frame_member<typename Model::scalar> add_frame_member(
       detail::add_particle_mass(m, reuse, mass);
       out.nodes[k] = reuse;
     } else {
-      const vec<S, 2> pos = k + 1 == n_nodes ? vec<S, 2>(spec.end)
-                                             : vec<S, 2>(spec.start + st[k] * out.axis);
+      const vec<S, 2> pos =
+          k + 1 == n_nodes ? vec<S, 2>(spec.end) : vec<S, 2>(spec.start + st[k] * out.axis);
       out.nodes[k] = m.add_particle(pos, mass);
     }
   }

@@ -51,11 +51,11 @@ namespace edem::build {
 /// One nail: the two particles it joins and its spring.
 template <class S>
 struct nail {
-  index_t panel_node;       ///< particle of the panel lattice
-  index_t frame_node;       ///< particle of a frame member
-  std::size_t member;       ///< which of the members passed to add_nails (0-based)
-  std::size_t spring;       ///< index in the nail spring store
-  vec<S, 2> position;       ///< m, nail point
+  index_t panel_node;  ///< particle of the panel lattice
+  index_t frame_node;  ///< particle of a frame member
+  std::size_t member;  ///< which of the members passed to add_nails (0-based)
+  std::size_t spring;  ///< index in the nail spring store
+  vec<S, 2> position;  ///< m, nail point
 };
 
 /// Nail points along the segment from a to b, both ends included, at equal spacing no
@@ -63,8 +63,7 @@ struct nail {
 /// largest spacing: a 2.4 m edge gets 17 nails, 150 mm apart; a 2.5 m edge 18 nails,
 /// 147.06 mm apart).
 template <class S>
-std::vector<vec<S, 2>> nail_positions_along(const vec<S, 2>& a, const vec<S, 2>& b,
-                                            S max_spacing) {
+std::vector<vec<S, 2>> nail_positions_along(const vec<S, 2>& a, const vec<S, 2>& b, S max_spacing) {
   using edem::detail::require;
   edem::detail::require_positive("nail spacing [m]", max_spacing);
   require(edem::detail::is_finite(a) && edem::detail::is_finite(b), "nail line end [m]",
@@ -178,12 +177,12 @@ std::vector<nail<typename Model::scalar>> add_nails(
 
 /// The same with the members as arguments: add_nails<nail>(m, at, law, sheet, column, sill).
 template <class NailSpring, class Model, class... Members>
-  requires(sizeof...(Members) > 0 &&
-           (std::is_same_v<Members, frame_member<typename Model::scalar>> && ...))
-std::vector<nail<typename Model::scalar>> add_nails(
-    Model& m, const std::vector<vec<typename Model::scalar, 2>>& positions,
-    const typename Model::template store_type<NailSpring>::params_type& law,
-    const panel<typename Model::scalar>& sheet, const Members&... members) {
+requires(sizeof...(Members) > 0 &&
+         (std::is_same_v<Members, frame_member<typename Model::scalar>> && ...))
+    std::vector<nail<typename Model::scalar>> add_nails(
+        Model& m, const std::vector<vec<typename Model::scalar, 2>>& positions,
+        const typename Model::template store_type<NailSpring>::params_type& law,
+        const panel<typename Model::scalar>& sheet, const Members&... members) {
   return add_nails<NailSpring>(
       m, positions, law, sheet,
       std::vector<const frame_member<typename Model::scalar>*>{&members...});

@@ -59,8 +59,8 @@
 /// horizontal (vertical) edges, so an interior edge carries the full kx and a boundary edge
 /// kx/2. Then every homogeneous strain of the finite panel stores exactly W x area, boundary
 /// included (a uniform stress state is reproduced without a boundary layer). With
-/// `half_boundary_edges = false` boundary edges get the full kx (the lattice as docs/method.md section 3.5 draws it;
-/// the boundary row is then stiffer in extension by one half-cell).
+/// `half_boundary_edges = false` boundary edges get the full kx (the lattice as docs/method.md
+/// section 3.5 draws it; the boundary row is then stiffer in extension by one half-cell).
 ///
 /// **Masses.** density x volume by tributary area: each cell gives rho t a b / 4 to each
 /// corner, so the panel's total mass is rho t width height exactly.
@@ -86,15 +86,15 @@ namespace edem::build {
 template <class S>
 struct panel_spec {
   vec<S, 2> origin = vec<S, 2>::Zero();  ///< m, lower-left corner
-  S width = S(0);          ///< m, side along x
-  S height = S(0);         ///< m, side along y
-  S thickness = S(0);      ///< m
-  S shear_modulus = S(0);  ///< Pa, in-plane (panel) shear modulus G
-  S density = S(0);        ///< kg/m^3
-  S cell = S(0);           ///< m, largest cell side
-  S kg = S(0);             ///< m, calibrated diagonal stiffness kd = kg G; 0: the lattice relation
-  S modulus_x = S(0);      ///< Pa, C11 to reproduce; 0 (with modulus_y 0): isotropic lattice
-  S modulus_y = S(0);      ///< Pa, C22 to reproduce; 0 (with modulus_x 0): isotropic lattice
+  S width = S(0);                        ///< m, side along x
+  S height = S(0);                       ///< m, side along y
+  S thickness = S(0);                    ///< m
+  S shear_modulus = S(0);                ///< Pa, in-plane (panel) shear modulus G
+  S density = S(0);                      ///< kg/m^3
+  S cell = S(0);                         ///< m, largest cell side
+  S kg = S(0);         ///< m, calibrated diagonal stiffness kd = kg G; 0: the lattice relation
+  S modulus_x = S(0);  ///< Pa, C11 to reproduce; 0 (with modulus_y 0): isotropic lattice
+  S modulus_y = S(0);  ///< Pa, C22 to reproduce; 0 (with modulus_x 0): isotropic lattice
   bool half_boundary_edges = true;  ///< boundary edges kx/2, ky/2 (see the file comment)
   std::vector<vec<S, 2>> through;   ///< m, points that must be lattice nodes
   S tolerance = S(1e-6);            ///< m, position tolerance for `through` and merging lines
@@ -139,8 +139,8 @@ lattice_cell<S> panel_cell_stiffness(S a, S b, const panel_spec<S>& spec) {
   using edem::detail::show;
   const S c2 = a * a + b * b;
   const S t = spec.thickness;
-  const S kd = spec.kg > S(0) ? spec.kg * spec.shear_modulus
-                              : spec.shear_modulus * t * c2 / (S(2) * a * b);
+  const S kd =
+      spec.kg > S(0) ? spec.kg * spec.shear_modulus : spec.shear_modulus * t * c2 / (S(2) * a * b);
   const S g_t = S(2) * kd * a * b / c2;
   const bool isotropic = spec.modulus_x == S(0) && spec.modulus_y == S(0);
   const S c11_t = isotropic ? S(3) * g_t : spec.modulus_x * t;
@@ -154,11 +154,11 @@ lattice_cell<S> panel_cell_stiffness(S a, S b, const panel_spec<S>& spec) {
                 " (change `cell` or the `through` points, or give modulus_x and modulus_y)");
   } else {
     require(kx > S(0), "panel modulus_x [Pa]", spec.modulus_x,
-            "more than the lattice minimum " + show(S(2) * kd * a * a * a / (b * c2 * t)) +
-                " Pa" + cell);
+            "more than the lattice minimum " + show(S(2) * kd * a * a * a / (b * c2 * t)) + " Pa" +
+                cell);
     require(ky > S(0), "panel modulus_y [Pa]", spec.modulus_y,
-            "more than the lattice minimum " + show(S(2) * kd * b * b * b / (a * c2 * t)) +
-                " Pa" + cell);
+            "more than the lattice minimum " + show(S(2) * kd * b * b * b / (a * c2 * t)) + " Pa" +
+                cell);
   }
   return {a, b, kd, kx, ky};
 }
@@ -166,18 +166,18 @@ lattice_cell<S> panel_cell_stiffness(S a, S b, const panel_spec<S>& spec) {
 /// What was built. Spring indices refer to the model's store of the normal spring type.
 template <class S>
 struct panel {
-  std::vector<S> xs;  ///< m, x of the grid's columns (nx + 1)
-  std::vector<S> ys;  ///< m, y of the grid's rows (ny + 1)
-  std::vector<index_t> nodes;  ///< particle of column i, row j at j (nx + 1) + i
+  std::vector<S> xs;                            ///< m, x of the grid's columns (nx + 1)
+  std::vector<S> ys;                            ///< m, y of the grid's rows (ny + 1)
+  std::vector<index_t> nodes;                   ///< particle of column i, row j at j (nx + 1) + i
   std::vector<std::size_t> horizontal_springs;  ///< edge (i,j)-(i+1,j) at j nx + i
   std::vector<std::size_t> vertical_springs;    ///< edge (i,j)-(i,j+1) at j (nx + 1) + i
   /// Per cell (i, j) at j nx + i: {(i,j)-(i+1,j+1), (i+1,j)-(i,j+1)}, lower node first.
   std::vector<std::array<std::size_t, 2>> cell_diagonals;
   std::vector<lattice_cell<S>> cells;  ///< spring constants per cell, at j nx + i
-  S thickness{};      ///< m
-  S shear_modulus{};  ///< Pa
-  S density{};        ///< kg/m^3
-  S mass{};           ///< kg, rho t width height (added to the particles)
+  S thickness{};                       ///< m
+  S shear_modulus{};                   ///< Pa
+  S density{};                         ///< kg/m^3
+  S mass{};                            ///< kg, rho t width height (added to the particles)
 
   [[nodiscard]] int nx() const { return static_cast<int>(xs.size()) - 1; }
   [[nodiscard]] int ny() const { return static_cast<int>(ys.size()) - 1; }
@@ -279,12 +279,11 @@ panel<typename Model::scalar> add_panel(Model& m, const panel_spec<typename Mode
   const S x1 = x0 + spec.width, y1 = y0 + spec.height;
   std::vector<S> kx_keys, ky_keys;
   for (const auto& p : spec.through) {
-    require(edem::detail::is_finite(p) && p[0] >= x0 - spec.tolerance &&
-                p[0] <= x1 + spec.tolerance && p[1] >= y0 - spec.tolerance &&
-                p[1] <= y1 + spec.tolerance,
-            "panel through point [m]", p,
-            "a point inside the panel " + show(vec<S, 2>(x0, y0)) + " - " +
-                show(vec<S, 2>(x1, y1)));
+    require(
+        edem::detail::is_finite(p) && p[0] >= x0 - spec.tolerance && p[0] <= x1 + spec.tolerance &&
+            p[1] >= y0 - spec.tolerance && p[1] <= y1 + spec.tolerance,
+        "panel through point [m]", p,
+        "a point inside the panel " + show(vec<S, 2>(x0, y0)) + " - " + show(vec<S, 2>(x1, y1)));
     kx_keys.push_back(std::clamp(p[0], x0, x1));
     ky_keys.push_back(std::clamp(p[1], y0, y1));
   }

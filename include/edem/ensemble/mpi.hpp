@@ -41,9 +41,9 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
-#include <optional>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -126,7 +126,10 @@ class unpacker {
   std::uint64_t u64() {
     need(8);
     std::uint64_t v = 0;
-    for (int k = 0; k < 8; ++k) v |= static_cast<std::uint64_t>(static_cast<unsigned char>(m_bytes[m_at + static_cast<std::size_t>(k)])) << (8 * k);
+    for (int k = 0; k < 8; ++k)
+      v |= static_cast<std::uint64_t>(
+               static_cast<unsigned char>(m_bytes[m_at + static_cast<std::size_t>(k)]))
+           << (8 * k);
     m_at += 8;
     return v;
   }
@@ -154,7 +157,8 @@ inline void check(int rc, const char* what) {
 inline void send(const std::string& bytes, int dest, int tag, MPI_Comm comm) {
   if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
     throw std::runtime_error("ensemble MPI: message too long");
-  check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_CHAR, dest, tag, comm), "MPI_Send");
+  check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_CHAR, dest, tag, comm),
+        "MPI_Send");
 }
 
 /// Waits (polling, see the file comment) for a message from `source` (or MPI_ANY_SOURCE)
@@ -169,7 +173,8 @@ inline std::string receive(int source, int tag, MPI_Comm comm, MPI_Status& statu
   int count = 0;
   check(MPI_Get_count(&status, MPI_CHAR, &count), "MPI_Get_count");
   std::string bytes(static_cast<std::size_t>(count), '\0');
-  check(MPI_Recv(bytes.data(), count, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, comm, MPI_STATUS_IGNORE),
+  check(MPI_Recv(bytes.data(), count, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, comm,
+                 MPI_STATUS_IGNORE),
         "MPI_Recv");
   return bytes;
 }
@@ -204,7 +209,8 @@ inline void agree(std::string error_on_root, int rank, MPI_Comm comm) {
   throw std::runtime_error(rank == 0 ? msg : "rank 0 stopped the ensemble: " + msg);
 }
 
-inline std::string pack_outcomes(const std::vector<case_spec>& cases, const std::vector<case_outcome>& out) {
+inline std::string pack_outcomes(const std::vector<case_spec>& cases,
+                                 const std::vector<case_outcome>& out) {
   packer p;
   p.u64(out.size());
   for (std::size_t k = 0; k < out.size(); ++k) {
@@ -216,13 +222,16 @@ inline std::string pack_outcomes(const std::vector<case_spec>& cases, const std:
   return p.bytes();
 }
 
-inline std::vector<case_outcome> unpack_outcomes(const std::vector<case_spec>& cases, std::string_view bytes) {
+inline std::vector<case_outcome> unpack_outcomes(const std::vector<case_spec>& cases,
+                                                 std::string_view bytes) {
   unpacker u(bytes);
-  if (u.u64() != cases.size()) throw std::runtime_error("ensemble MPI: outcome count differs from the cases'");
+  if (u.u64() != cases.size())
+    throw std::runtime_error("ensemble MPI: outcome count differs from the cases'");
   std::vector<case_outcome> out(cases.size());
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const auto state = u.u64();
-    if (state > static_cast<std::uint64_t>(case_state::failed)) throw std::runtime_error("ensemble MPI: bad state");
+    if (state > static_cast<std::uint64_t>(case_state::failed))
+      throw std::runtime_error("ensemble MPI: bad state");
     out[k].state = static_cast<case_state>(state);
     const std::string text = u.str();
     if (out[k].done()) {
@@ -241,7 +250,8 @@ inline std::vector<case_outcome> unpack_outcomes(const std::vector<case_spec>& c
 /// Runs the cases over the ranks of `comm` (see the file comment); collective. Returns every
 /// case's outcome on every rank.
 template <class Run>
-[[nodiscard]] std::vector<case_outcome> run(const std::vector<case_spec>& cases, Run&& fn, const run_options& o,
+[[nodiscard]] std::vector<case_outcome> run(const std::vector<case_spec>& cases, Run&& fn,
+                                            const run_options& o,
                                             MPI_Comm user_comm = MPI_COMM_WORLD) {
   // a communicator of its own, so that no message of the caller's is taken for one of ours
   struct own_comm {
@@ -281,7 +291,8 @@ template <class Run>
       detail::unpacker u(msg);
       const std::uint64_t k = u.u64();
       if (k == std::numeric_limits<std::uint64_t>::max()) break;
-      if (k >= cases.size()) throw std::runtime_error("ensemble MPI: rank 0 sent a case index out of range");
+      if (k >= cases.size())
+        throw std::runtime_error("ensemble MPI: rank 0 sent a case index out of range");
       const auto idx = static_cast<std::size_t>(k);
       const case_outcome out = ensemble::detail::run_one(fn, idx);
       detail::packer p;
@@ -320,14 +331,16 @@ template <class Run>
       if (st.MPI_TAG == detail::tag_result || st.MPI_TAG == detail::tag_error) {
         detail::unpacker u(msg);
         const std::uint64_t k = u.u64();
-        if (k >= cases.size()) throw std::runtime_error("ensemble MPI: a rank sent a case index out of range");
+        if (k >= cases.size())
+          throw std::runtime_error("ensemble MPI: a rank sent a case index out of range");
         const auto idx = static_cast<std::size_t>(k);
         case_outcome out;
         out.rank = from;
         const std::string t = u.str();
         std::from_chars(t.data(), t.data() + t.size(), out.run_time_s);
         if (st.MPI_TAG == detail::tag_result) {
-          auto stored = parse_case(u.str(), cases[idx], "(result from rank " + std::to_string(from) + ")");
+          auto stored =
+              parse_case(u.str(), cases[idx], "(result from rank " + std::to_string(from) + ")");
           out.state = case_state::finished;
           out.result = std::move(stored.result);
         } else {
@@ -336,7 +349,8 @@ template <class Run>
         }
         s->finish(idx, std::move(out));
       } else if (st.MPI_TAG != detail::tag_request) {
-        throw std::runtime_error("ensemble MPI: unexpected message tag " + std::to_string(st.MPI_TAG));
+        throw std::runtime_error("ensemble MPI: unexpected message tag " +
+                                 std::to_string(st.MPI_TAG));
       }
       const auto next = s->next();
       detail::packer p;

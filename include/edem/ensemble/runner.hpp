@@ -93,7 +93,8 @@ inline bool column_name(std::string_view s) {
 inline bool id_text(std::string_view s) {
   if (s.empty() || s.size() > 200 || s.front() == '.') return false;
   for (const char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+      return false;
   return true;
 }
 
@@ -102,7 +103,8 @@ inline std::vector<std::string> split(std::string_view s, char sep) {
   std::size_t start = 0;
   for (;;) {
     const std::size_t at = s.find(sep, start);
-    out.emplace_back(s.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start));
+    out.emplace_back(
+        s.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start));
     if (at == std::string_view::npos) return out;
     start = at + 1;
   }
@@ -125,8 +127,7 @@ class row {
  public:
   row& add(std::string name, double value) { return put(std::move(name), number_text(value)); }
   template <std::integral T>
-    requires(!std::same_as<T, bool> && !std::same_as<T, char>)
-  row& add(std::string name, T value) {
+  requires(!std::same_as<T, bool> && !std::same_as<T, char>) row& add(std::string name, T value) {
     return put(std::move(name), std::to_string(value));
   }
   row& add(std::string name, bool value) { return put(std::move(name), value ? "1" : "0"); }
@@ -170,7 +171,8 @@ class row {
   row& put(std::string name, std::string value) {
     edem::detail::require(detail::column_name(name), "result column name", name,
                           "letters, digits and '_'");
-    edem::detail::require(find(name) == nullptr, "result column name", name, "a name not used before in the row");
+    edem::detail::require(find(name) == nullptr, "result column name", name,
+                          "a name not used before in the row");
     edem::detail::require(detail::plain_text(value), "value of result column '" + name + "'", value,
                           "text without ',', '\"' or a line break");
     m_names.push_back(std::move(name));
@@ -199,33 +201,39 @@ enum class case_state {
 
 [[nodiscard]] constexpr const char* to_string(case_state s) noexcept {
   switch (s) {
-    case case_state::pending: return "pending";
-    case case_state::finished: return "finished";
-    case case_state::reused: return "reused";
-    case case_state::failed: return "failed";
+    case case_state::pending:
+      return "pending";
+    case case_state::finished:
+      return "finished";
+    case case_state::reused:
+      return "reused";
+    case case_state::failed:
+      return "failed";
   }
   return "?";
 }
 
 struct case_outcome {
   case_state state = case_state::pending;
-  row result;               ///< finished or reused
-  double run_time_s = 0;    ///< s, wall-clock time of the run that produced `result`
-  std::string error;        ///< failed
-  int rank = 0;             ///< the MPI rank that ran it (ensemble/mpi.hpp; 0 otherwise)
-  [[nodiscard]] bool done() const { return state == case_state::finished || state == case_state::reused; }
+  row result;             ///< finished or reused
+  double run_time_s = 0;  ///< s, wall-clock time of the run that produced `result`
+  std::string error;      ///< failed
+  int rank = 0;           ///< the MPI rank that ran it (ensemble/mpi.hpp; 0 otherwise)
+  [[nodiscard]] bool done() const {
+    return state == case_state::finished || state == case_state::reused;
+  }
 };
 
 /// What on_case_end sees: the case that just ended and where the run stands.
 struct progress_info {
-  std::size_t index = 0;             ///< of the case that ended
+  std::size_t index = 0;  ///< of the case that ended
   const case_spec* spec = nullptr;
   const case_outcome* outcome = nullptr;
-  std::size_t ended = 0;             ///< cases ended in this run (finished or failed)
-  std::size_t to_run = 0;            ///< cases this run had to run (selected, not reused)
-  std::size_t failed = 0;            ///< of those ended, failed
-  std::size_t reused = 0;            ///< selected cases whose file was there already
-  double elapsed_s = 0;              ///< s since the run started
+  std::size_t ended = 0;   ///< cases ended in this run (finished or failed)
+  std::size_t to_run = 0;  ///< cases this run had to run (selected, not reused)
+  std::size_t failed = 0;  ///< of those ended, failed
+  std::size_t reused = 0;  ///< selected cases whose file was there already
+  double elapsed_s = 0;    ///< s since the run started
   /// s, estimated time to the end: elapsed / ended * (to_run - ended) (the mean pace so
   /// far over all workers; cases of very different length make it rough).
   double eta_s = 0;
@@ -247,7 +255,8 @@ struct run_options {
 
 inline constexpr std::string_view case_file_magic = "edem ensemble case v1";
 
-[[nodiscard]] inline std::filesystem::path case_file(const std::filesystem::path& dir, const case_spec& c) {
+[[nodiscard]] inline std::filesystem::path case_file(const std::filesystem::path& dir,
+                                                     const case_spec& c) {
   return dir / (c.id + ".case");
 }
 
@@ -255,7 +264,8 @@ inline constexpr std::string_view case_file_magic = "edem ensemble case v1";
 [[nodiscard]] inline std::string format_case(const case_spec& c, const row& r, double run_time_s) {
   std::string s(case_file_magic);
   s += "\nid=" + c.id + "\nkey=" + c.key + "\nrun_time_s=" + number_text(run_time_s) +
-       "\ncolumns=" + detail::join(r.names(), ',') + "\nvalues=" + detail::join(r.values(), ',') + "\nend\n";
+       "\ncolumns=" + detail::join(r.names(), ',') + "\nvalues=" + detail::join(r.values(), ',') +
+       "\nend\n";
   return s;
 }
 
@@ -266,32 +276,39 @@ struct stored_case {
 
 /// Reads back format_case's text for `c`. Throws std::runtime_error naming `where` if the
 /// text is not a case file, or is one of another case (id or key).
-[[nodiscard]] inline stored_case parse_case(std::string_view text, const case_spec& c, std::string_view where) {
+[[nodiscard]] inline stored_case parse_case(std::string_view text, const case_spec& c,
+                                            std::string_view where) {
   const auto fail = [&](const std::string& what) -> std::runtime_error {
     return std::runtime_error("ensemble case file '" + std::string(where) + "': " + what);
   };
   auto lines = detail::split(text, '\n');
   if (!lines.empty() && lines.back().empty()) lines.pop_back();
   if (lines.size() != 7 || lines[0] != case_file_magic || lines[6] != "end")
-    throw fail("not a complete case file (expected 7 lines from '" + std::string(case_file_magic) + "' to 'end')");
+    throw fail("not a complete case file (expected 7 lines from '" + std::string(case_file_magic) +
+               "' to 'end')");
   const auto field = [&](std::size_t k, std::string_view name) {
     const std::string prefix = std::string(name) + "=";
-    if (lines[k].rfind(prefix, 0) != 0) throw fail("line " + std::to_string(k + 1) + ": expected '" + prefix + "'");
+    if (lines[k].rfind(prefix, 0) != 0)
+      throw fail("line " + std::to_string(k + 1) + ": expected '" + prefix + "'");
     return lines[k].substr(prefix.size());
   };
-  if (field(1, "id") != c.id) throw fail("holds case '" + field(1, "id") + "', expected '" + c.id + "'");
+  if (field(1, "id") != c.id)
+    throw fail("holds case '" + field(1, "id") + "', expected '" + c.id + "'");
   if (field(2, "key") != c.key)
-    throw fail("was written for another case under the same id (key '" + field(2, "key") + "', expected '" +
-               c.key + "'): use another output directory, or remove the file to run the case again");
+    throw fail("was written for another case under the same id (key '" + field(2, "key") +
+               "', expected '" + c.key +
+               "'): use another output directory, or remove the file to run the case again");
   stored_case out;
   const std::string t = field(3, "run_time_s");
   const auto rt = std::from_chars(t.data(), t.data() + t.size(), out.run_time_s);
-  if (t.empty() || rt.ec != std::errc() || rt.ptr != t.data() + t.size()) throw fail("bad run_time_s '" + t + "'");
+  if (t.empty() || rt.ec != std::errc() || rt.ptr != t.data() + t.size())
+    throw fail("bad run_time_s '" + t + "'");
   const std::string cols = field(4, "columns"), vals = field(5, "values");
   if (!cols.empty() || !vals.empty()) {
     const auto names = detail::split(cols, ','), values = detail::split(vals, ',');
     if (names.size() != values.size())
-      throw fail(std::to_string(names.size()) + " columns but " + std::to_string(values.size()) + " values");
+      throw fail(std::to_string(names.size()) + " columns but " + std::to_string(values.size()) +
+                 " values");
     try {
       for (std::size_t k = 0; k < names.size(); ++k) out.result.add(names[k], values[k]);
     } catch (const std::invalid_argument& e) {
@@ -303,7 +320,8 @@ struct stored_case {
 
 /// The stored result of `c` in `dir`, or nothing if it has no file. Throws (parse_case) if
 /// the file is of another case or damaged.
-[[nodiscard]] inline std::optional<stored_case> read_case(const std::filesystem::path& dir, const case_spec& c) {
+[[nodiscard]] inline std::optional<stored_case> read_case(const std::filesystem::path& dir,
+                                                          const case_spec& c) {
   const auto file = case_file(dir, c);
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) return std::nullopt;
@@ -314,7 +332,8 @@ struct stored_case {
 }
 
 /// Writes the result of `c` to its file in `dir`, atomically.
-inline void write_case(const std::filesystem::path& dir, const case_spec& c, const row& r, double run_time_s) {
+inline void write_case(const std::filesystem::path& dir, const case_spec& c, const row& r,
+                       double run_time_s) {
   io::write_file_atomic(case_file(dir, c), format_case(c, r, run_time_s));
 }
 
@@ -377,7 +396,8 @@ class schedule {
  public:
   schedule(const std::vector<case_spec>& cases, const run_options& o)
       : m_cases(&cases), m_options(&o), m_start(std::chrono::steady_clock::now()) {
-    edem::detail::require(!o.dir.empty(), "ensemble output directory", o.dir.string(), "a directory name");
+    edem::detail::require(!o.dir.empty(), "ensemble output directory", o.dir.string(),
+                          "a directory name");
     edem::detail::require(o.threads >= 1, "ensemble threads", o.threads, ">= 1");
     const std::size_t last = std::min(o.last, cases.size());
     edem::detail::require(o.first <= last, "ensemble case range first", o.first,
@@ -385,8 +405,10 @@ class schedule {
     io::ensure_directory(o.dir);
     m_outcomes = collect(cases, o.dir);
     for (std::size_t k = o.first; k < last; ++k) {
-      if (m_outcomes[k].state == case_state::reused) ++m_reused;
-      else m_todo.push_back(k);
+      if (m_outcomes[k].state == case_state::reused)
+        ++m_reused;
+      else
+        m_todo.push_back(k);
     }
   }
 
@@ -424,8 +446,10 @@ class schedule {
       p.to_run = m_todo.size();
       p.failed = m_failed;
       p.reused = m_reused;
-      p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
-      p.eta_s = p.elapsed_s / static_cast<double>(m_ended) * static_cast<double>(p.to_run - m_ended);
+      p.elapsed_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+      p.eta_s =
+          p.elapsed_s / static_cast<double>(m_ended) * static_cast<double>(p.to_run - m_ended);
       try {
         m_options->on_case_end(p);
       } catch (...) {
@@ -463,7 +487,8 @@ class schedule {
 /// std::invalid_argument on bad cases or options and std::runtime_error on a case file of
 /// another case, before anything is run.
 template <class Run>
-[[nodiscard]] std::vector<case_outcome> run(const std::vector<case_spec>& cases, Run&& fn, const run_options& o) {
+[[nodiscard]] std::vector<case_outcome> run(const std::vector<case_spec>& cases, Run&& fn,
+                                            const run_options& o) {
   detail::schedule s(cases, o);
   const auto worker = [&] {
     while (const auto k = s.next()) s.finish(*k, detail::run_one(fn, *k));

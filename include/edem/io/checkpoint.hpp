@@ -85,7 +85,8 @@ struct checkpoint_error : std::runtime_error {
 };
 
 /// Version of the file layout above; bumped whenever it changes.
-inline constexpr std::uint32_t checkpoint_format_version = 3;  ///< 3: law histories without a broken flag
+inline constexpr std::uint32_t checkpoint_format_version =
+    3;  ///< 3: law histories without a broken flag
 inline constexpr std::array<char, 8> checkpoint_magic = {'E', 'D', 'E', 'M', 'C', 'K', 'P', 'T'};
 inline constexpr std::size_t checkpoint_header_size = 56;
 
@@ -160,7 +161,8 @@ concept fixed_eigen = requires(T& t) {
   t.data();
   T::SizeAtCompileTime;
   typename T::Scalar;
-} && (T::SizeAtCompileTime > 0);
+}
+&&(T::SizeAtCompileTime > 0);
 
 /// Calls f(leaf&) for every arithmetic or enum leaf of t, in declaration order.
 template <class T, class F>
@@ -174,49 +176,169 @@ void for_each_field(T& t, F&& f) {
     for_each_leaf(m0, f);
   } else if constexpr (N == 2) {
     auto& [m0, m1] = t;
-    for_each_leaf(m0, f); for_each_leaf(m1, f);
+    for_each_leaf(m0, f);
+    for_each_leaf(m1, f);
   } else if constexpr (N == 3) {
     auto& [m0, m1, m2] = t;
-    for_each_leaf(m0, f); for_each_leaf(m1, f); for_each_leaf(m2, f);
+    for_each_leaf(m0, f);
+    for_each_leaf(m1, f);
+    for_each_leaf(m2, f);
   } else if constexpr (N == 4) {
     auto& [m0, m1, m2, m3] = t;
-    for_each_leaf(m0, f); for_each_leaf(m1, f); for_each_leaf(m2, f); for_each_leaf(m3, f);
+    for_each_leaf(m0, f);
+    for_each_leaf(m1, f);
+    for_each_leaf(m2, f);
+    for_each_leaf(m3, f);
   } else if constexpr (N == 5) {
     auto& [m0, m1, m2, m3, m4] = t;
-    for_each_leaf(m0, f); for_each_leaf(m1, f); for_each_leaf(m2, f); for_each_leaf(m3, f); for_each_leaf(m4, f);
+    for_each_leaf(m0, f);
+    for_each_leaf(m1, f);
+    for_each_leaf(m2, f);
+    for_each_leaf(m3, f);
+    for_each_leaf(m4, f);
   } else if constexpr (N == 6) {
     auto& [m0, m1, m2, m3, m4, m5] = t;
-    for_each_leaf(m0, f); for_each_leaf(m1, f); for_each_leaf(m2, f); for_each_leaf(m3, f); for_each_leaf(m4, f); for_each_leaf(m5, f);
+    for_each_leaf(m0, f);
+    for_each_leaf(m1, f);
+    for_each_leaf(m2, f);
+    for_each_leaf(m3, f);
+    for_each_leaf(m4, f);
+    for_each_leaf(m5, f);
   } else if constexpr (N == 7) {
     auto& [m0, m1, m2, m3, m4, m5, m6] = t;
-    for_each_leaf(m0, f); for_each_leaf(m1, f); for_each_leaf(m2, f); for_each_leaf(m3, f); for_each_leaf(m4, f); for_each_leaf(m5, f); for_each_leaf(m6, f);
+    for_each_leaf(m0, f);
+    for_each_leaf(m1, f);
+    for_each_leaf(m2, f);
+    for_each_leaf(m3, f);
+    for_each_leaf(m4, f);
+    for_each_leaf(m5, f);
+    for_each_leaf(m6, f);
   } else if constexpr (N == 8) {
     auto& [m0, m1, m2, m3, m4, m5, m6, m7] = t;
-    for_each_leaf(m0, f); for_each_leaf(m1, f); for_each_leaf(m2, f); for_each_leaf(m3, f); for_each_leaf(m4, f); for_each_leaf(m5, f); for_each_leaf(m6, f); for_each_leaf(m7, f);
+    for_each_leaf(m0, f);
+    for_each_leaf(m1, f);
+    for_each_leaf(m2, f);
+    for_each_leaf(m3, f);
+    for_each_leaf(m4, f);
+    for_each_leaf(m5, f);
+    for_each_leaf(m6, f);
+    for_each_leaf(m7, f);
   } else if constexpr (N == 9) {
     auto& [m0, m1, m2, m3, m4, m5, m6, m7, m8] = t;
-    for_each_leaf(m0, f); for_each_leaf(m1, f); for_each_leaf(m2, f); for_each_leaf(m3, f); for_each_leaf(m4, f); for_each_leaf(m5, f); for_each_leaf(m6, f); for_each_leaf(m7, f); for_each_leaf(m8, f);
+    for_each_leaf(m0, f);
+    for_each_leaf(m1, f);
+    for_each_leaf(m2, f);
+    for_each_leaf(m3, f);
+    for_each_leaf(m4, f);
+    for_each_leaf(m5, f);
+    for_each_leaf(m6, f);
+    for_each_leaf(m7, f);
+    for_each_leaf(m8, f);
   } else if constexpr (N == 10) {
     auto& [m0, m1, m2, m3, m4, m5, m6, m7, m8, m9] = t;
-    for_each_leaf(m0, f); for_each_leaf(m1, f); for_each_leaf(m2, f); for_each_leaf(m3, f); for_each_leaf(m4, f); for_each_leaf(m5, f); for_each_leaf(m6, f); for_each_leaf(m7, f); for_each_leaf(m8, f); for_each_leaf(m9, f);
+    for_each_leaf(m0, f);
+    for_each_leaf(m1, f);
+    for_each_leaf(m2, f);
+    for_each_leaf(m3, f);
+    for_each_leaf(m4, f);
+    for_each_leaf(m5, f);
+    for_each_leaf(m6, f);
+    for_each_leaf(m7, f);
+    for_each_leaf(m8, f);
+    for_each_leaf(m9, f);
   } else if constexpr (N == 11) {
     auto& [m0, m1, m2, m3, m4, m5, m6, m7, m8, m9, m10] = t;
-    for_each_leaf(m0, f); for_each_leaf(m1, f); for_each_leaf(m2, f); for_each_leaf(m3, f); for_each_leaf(m4, f); for_each_leaf(m5, f); for_each_leaf(m6, f); for_each_leaf(m7, f); for_each_leaf(m8, f); for_each_leaf(m9, f); for_each_leaf(m10, f);
+    for_each_leaf(m0, f);
+    for_each_leaf(m1, f);
+    for_each_leaf(m2, f);
+    for_each_leaf(m3, f);
+    for_each_leaf(m4, f);
+    for_each_leaf(m5, f);
+    for_each_leaf(m6, f);
+    for_each_leaf(m7, f);
+    for_each_leaf(m8, f);
+    for_each_leaf(m9, f);
+    for_each_leaf(m10, f);
   } else if constexpr (N == 12) {
     auto& [m0, m1, m2, m3, m4, m5, m6, m7, m8, m9, m10, m11] = t;
-    for_each_leaf(m0, f); for_each_leaf(m1, f); for_each_leaf(m2, f); for_each_leaf(m3, f); for_each_leaf(m4, f); for_each_leaf(m5, f); for_each_leaf(m6, f); for_each_leaf(m7, f); for_each_leaf(m8, f); for_each_leaf(m9, f); for_each_leaf(m10, f); for_each_leaf(m11, f);
+    for_each_leaf(m0, f);
+    for_each_leaf(m1, f);
+    for_each_leaf(m2, f);
+    for_each_leaf(m3, f);
+    for_each_leaf(m4, f);
+    for_each_leaf(m5, f);
+    for_each_leaf(m6, f);
+    for_each_leaf(m7, f);
+    for_each_leaf(m8, f);
+    for_each_leaf(m9, f);
+    for_each_leaf(m10, f);
+    for_each_leaf(m11, f);
   } else if constexpr (N == 13) {
     auto& [m0, m1, m2, m3, m4, m5, m6, m7, m8, m9, m10, m11, m12] = t;
-    for_each_leaf(m0, f); for_each_leaf(m1, f); for_each_leaf(m2, f); for_each_leaf(m3, f); for_each_leaf(m4, f); for_each_leaf(m5, f); for_each_leaf(m6, f); for_each_leaf(m7, f); for_each_leaf(m8, f); for_each_leaf(m9, f); for_each_leaf(m10, f); for_each_leaf(m11, f); for_each_leaf(m12, f);
+    for_each_leaf(m0, f);
+    for_each_leaf(m1, f);
+    for_each_leaf(m2, f);
+    for_each_leaf(m3, f);
+    for_each_leaf(m4, f);
+    for_each_leaf(m5, f);
+    for_each_leaf(m6, f);
+    for_each_leaf(m7, f);
+    for_each_leaf(m8, f);
+    for_each_leaf(m9, f);
+    for_each_leaf(m10, f);
+    for_each_leaf(m11, f);
+    for_each_leaf(m12, f);
   } else if constexpr (N == 14) {
     auto& [m0, m1, m2, m3, m4, m5, m6, m7, m8, m9, m10, m11, m12, m13] = t;
-    for_each_leaf(m0, f); for_each_leaf(m1, f); for_each_leaf(m2, f); for_each_leaf(m3, f); for_each_leaf(m4, f); for_each_leaf(m5, f); for_each_leaf(m6, f); for_each_leaf(m7, f); for_each_leaf(m8, f); for_each_leaf(m9, f); for_each_leaf(m10, f); for_each_leaf(m11, f); for_each_leaf(m12, f); for_each_leaf(m13, f);
+    for_each_leaf(m0, f);
+    for_each_leaf(m1, f);
+    for_each_leaf(m2, f);
+    for_each_leaf(m3, f);
+    for_each_leaf(m4, f);
+    for_each_leaf(m5, f);
+    for_each_leaf(m6, f);
+    for_each_leaf(m7, f);
+    for_each_leaf(m8, f);
+    for_each_leaf(m9, f);
+    for_each_leaf(m10, f);
+    for_each_leaf(m11, f);
+    for_each_leaf(m12, f);
+    for_each_leaf(m13, f);
   } else if constexpr (N == 15) {
     auto& [m0, m1, m2, m3, m4, m5, m6, m7, m8, m9, m10, m11, m12, m13, m14] = t;
-    for_each_leaf(m0, f); for_each_leaf(m1, f); for_each_leaf(m2, f); for_each_leaf(m3, f); for_each_leaf(m4, f); for_each_leaf(m5, f); for_each_leaf(m6, f); for_each_leaf(m7, f); for_each_leaf(m8, f); for_each_leaf(m9, f); for_each_leaf(m10, f); for_each_leaf(m11, f); for_each_leaf(m12, f); for_each_leaf(m13, f); for_each_leaf(m14, f);
+    for_each_leaf(m0, f);
+    for_each_leaf(m1, f);
+    for_each_leaf(m2, f);
+    for_each_leaf(m3, f);
+    for_each_leaf(m4, f);
+    for_each_leaf(m5, f);
+    for_each_leaf(m6, f);
+    for_each_leaf(m7, f);
+    for_each_leaf(m8, f);
+    for_each_leaf(m9, f);
+    for_each_leaf(m10, f);
+    for_each_leaf(m11, f);
+    for_each_leaf(m12, f);
+    for_each_leaf(m13, f);
+    for_each_leaf(m14, f);
   } else if constexpr (N == 16) {
     auto& [m0, m1, m2, m3, m4, m5, m6, m7, m8, m9, m10, m11, m12, m13, m14, m15] = t;
-    for_each_leaf(m0, f); for_each_leaf(m1, f); for_each_leaf(m2, f); for_each_leaf(m3, f); for_each_leaf(m4, f); for_each_leaf(m5, f); for_each_leaf(m6, f); for_each_leaf(m7, f); for_each_leaf(m8, f); for_each_leaf(m9, f); for_each_leaf(m10, f); for_each_leaf(m11, f); for_each_leaf(m12, f); for_each_leaf(m13, f); for_each_leaf(m14, f); for_each_leaf(m15, f);
+    for_each_leaf(m0, f);
+    for_each_leaf(m1, f);
+    for_each_leaf(m2, f);
+    for_each_leaf(m3, f);
+    for_each_leaf(m4, f);
+    for_each_leaf(m5, f);
+    for_each_leaf(m6, f);
+    for_each_leaf(m7, f);
+    for_each_leaf(m8, f);
+    for_each_leaf(m9, f);
+    for_each_leaf(m10, f);
+    for_each_leaf(m11, f);
+    for_each_leaf(m12, f);
+    for_each_leaf(m13, f);
+    for_each_leaf(m14, f);
+    for_each_leaf(m15, f);
   }
 }
 
@@ -303,7 +425,8 @@ class reader {
   void get_leaf(T& v, const char* field) {
     if constexpr (std::is_same_v<T, bool>) {
       const auto b = get<std::uint8_t>(field);
-      if (b > 1) fail(std::string(field) + ": boolean byte = " + std::to_string(b) + ", expected 0 or 1");
+      if (b > 1)
+        fail(std::string(field) + ": boolean byte = " + std::to_string(b) + ", expected 0 or 1");
       v = b != 0;
     } else if constexpr (std::is_enum_v<T>) {
       v = static_cast<T>(get<std::int64_t>(field));
@@ -479,7 +602,8 @@ std::string checkpoint_bytes(const Model& m, std::string_view user = {}) {
 /// Writes the checkpoint atomically: `path` is either the previous checkpoint or the new
 /// one, never a torn file, whatever happens to the process.
 template <class Model>
-void save_checkpoint(const Model& m, const std::filesystem::path& path, std::string_view user = {}) {
+void save_checkpoint(const Model& m, const std::filesystem::path& path,
+                     std::string_view user = {}) {
   write_file_atomic(path, checkpoint_bytes(m, user));
 }
 
@@ -489,7 +613,8 @@ void save_checkpoint(const Model& m, const std::filesystem::path& path, std::str
 /// messages. May also throw what the model's first-step preparation throws (e.g.
 /// std::domain_error for an unstable dt), also with the model unchanged.
 template <class Model>
-std::string restore_checkpoint(Model& m, std::string_view bytes, const std::string& source = "<memory>") {
+std::string restore_checkpoint(Model& m, std::string_view bytes,
+                               const std::string& source = "<memory>") {
   using S = typename Model::scalar;
   namespace cd = ckpt_detail;
   cd::reader hdr(bytes, source);
@@ -520,7 +645,8 @@ std::string restore_checkpoint(Model& m, std::string_view bytes, const std::stri
          std::to_string(sizeof(S)));
   const auto dim = hdr.get<std::uint32_t>("dimension");
   if (dim != static_cast<std::uint32_t>(Model::dim))
-    fail("dimension = " + std::to_string(dim) + ", the model is " + std::to_string(Model::dim) + "-D");
+    fail("dimension = " + std::to_string(dim) + ", the model is " + std::to_string(Model::dim) +
+         "-D");
   const auto fp = hdr.get<std::uint64_t>("fingerprint");
   const auto fp_model = model_fingerprint(m);
   if (fp != fp_model)
@@ -546,8 +672,7 @@ std::string restore_checkpoint(Model& m, std::string_view bytes, const std::stri
   c.step = r.get<std::uint64_t>("step");
   r.get_leaf(c.time, "time");
   using std::isfinite;
-  if (!isfinite(static_cast<long double>(c.time)))
-    r.fail("time is not finite");
+  if (!isfinite(static_cast<long double>(c.time))) r.fail("time is not finite");
   c.broken = static_cast<std::size_t>(r.get<std::uint64_t>("fracture count"));
   const auto& p = m.particles();
   std::vector<S> x, v, f, damping;
@@ -581,7 +706,8 @@ std::string restore_checkpoint(Model& m, std::string_view bytes, const std::stri
           cd::require_all_finite(r, out.dashpot, "spring dashpot coefficients");
         }(),
         ...);
-  }(std::make_index_sequence<std::tuple_size_v<std::decay_t<decltype(m.stores())>>>{});
+  }
+  (std::make_index_sequence<std::tuple_size_v<std::decay_t<decltype(m.stores())>>>{});
   const auto user_size = r.get<std::uint64_t>("user data length");
   if (user_size != r.remaining())
     r.fail("user data length = " + std::to_string(user_size) + " bytes, " +
@@ -624,7 +750,8 @@ std::string restore_checkpoint(Model& m, std::string_view bytes, const std::stri
           st.newly_broken.clear();
         }(),
         ...);
-  }(std::make_index_sequence<std::tuple_size_v<std::decay_t<decltype(m.stores())>>>{});
+  }
+  (std::make_index_sequence<std::tuple_size_v<std::decay_t<decltype(m.stores())>>>{});
   m.restore_clock(c);
   return user;
 }
@@ -678,14 +805,16 @@ class blob_reader {
   template <class T>
   std::vector<T> get_vector(const char* field) {
     const auto n = m_r.get<std::uint64_t>(field);
-    if (n > m_r.remaining()) m_r.fail(std::string(field) + ": count " + std::to_string(n) + " exceeds the data");
+    if (n > m_r.remaining())
+      m_r.fail(std::string(field) + ": count " + std::to_string(n) + " exceeds the data");
     std::vector<T> v(static_cast<std::size_t>(n));
     for (auto& e : v) m_r.get_leaf(e, field);
     return v;
   }
   std::string get_string(const char* field) {
     const auto n = m_r.get<std::uint64_t>(field);
-    if (n > m_r.remaining()) m_r.fail(std::string(field) + ": length " + std::to_string(n) + " exceeds the data");
+    if (n > m_r.remaining())
+      m_r.fail(std::string(field) + ": length " + std::to_string(n) + " exceeds the data");
     return std::string(m_r.take(static_cast<std::size_t>(n), field));
   }
   [[nodiscard]] std::size_t remaining() const { return m_r.remaining(); }

@@ -104,7 +104,8 @@ class lines {
       any = true;
       if (c == '\n') break;
       if (s.size() >= max_line)
-        throw ground_motion_error(m_name, m_line + 1, "line longer than 1 MB: expected a text record");
+        throw ground_motion_error(m_name, m_line + 1,
+                                  "line longer than 1 MB: expected a text record");
       s.push_back(static_cast<char>(c));
     }
     if (!any) return false;
@@ -114,7 +115,9 @@ class lines {
   }
   [[nodiscard]] std::size_t number() const { return m_line; }
   [[nodiscard]] const std::string& name() const { return m_name; }
-  [[noreturn]] void fail(const std::string& what) const { throw ground_motion_error(m_name, m_line, what); }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw ground_motion_error(m_name, m_line, what);
+  }
 
  private:
   std::string m_name;
@@ -142,7 +145,8 @@ inline std::vector<std::string_view> split(std::string_view s, bool comma) {
     std::size_t i = 0;
     for (;;) {
       const std::size_t j = s.find_first_of(",;", i);
-      out.push_back(trim(s.substr(i, j == std::string_view::npos ? std::string_view::npos : j - i)));
+      out.push_back(
+          trim(s.substr(i, j == std::string_view::npos ? std::string_view::npos : j - i)));
       if (j == std::string_view::npos) break;
       i = j + 1;
     }
@@ -192,7 +196,8 @@ inline std::string lower(std::string_view s) {
 }
 
 inline bool blank(std::string_view s) {
-  return std::all_of(s.begin(), s.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
 }
 
 /// The first number in s at or after position `from` (a maximal run of number characters).
@@ -204,11 +209,12 @@ inline std::optional<double> first_number(std::string_view s, std::size_t from =
         ((c == '-' || c == '+') && i + 1 < s.size() &&
          (std::isdigit(static_cast<unsigned char>(s[i + 1])) || s[i + 1] == '.'))) {
       std::size_t j = i + 1;
-      while (j < s.size() && (std::isdigit(static_cast<unsigned char>(s[j])) || s[j] == '.' ||
-                              ((s[j] == 'e' || s[j] == 'E') && j + 1 < s.size() &&
-                               (std::isdigit(static_cast<unsigned char>(s[j + 1])) ||
-                                s[j + 1] == '-' || s[j + 1] == '+')) ||
-                              ((s[j] == '-' || s[j] == '+') && (s[j - 1] == 'e' || s[j - 1] == 'E'))))
+      while (j < s.size() &&
+             (std::isdigit(static_cast<unsigned char>(s[j])) || s[j] == '.' ||
+              ((s[j] == 'e' || s[j] == 'E') && j + 1 < s.size() &&
+               (std::isdigit(static_cast<unsigned char>(s[j + 1])) || s[j + 1] == '-' ||
+                s[j + 1] == '+')) ||
+              ((s[j] == '-' || s[j] == '+') && (s[j - 1] == 'e' || s[j - 1] == 'E'))))
         ++j;
       return number(s.substr(i, j - i));
     }
@@ -218,18 +224,20 @@ inline std::optional<double> first_number(std::string_view s, std::size_t from =
 }
 
 inline void check_count(const lines& in, std::size_t n) {
-  if (n >= max_samples) in.fail("more than " + std::to_string(max_samples) + " samples: expected a smaller record");
+  if (n >= max_samples)
+    in.fail("more than " + std::to_string(max_samples) + " samples: expected a smaller record");
 }
 
-inline loading::ground_motion finish(const lines& in, std::vector<double> time, std::vector<double> acc,
-                                     double factor) {
+inline loading::ground_motion finish(const lines& in, std::vector<double> time,
+                                     std::vector<double> acc, double factor) {
   if (acc.size() < 2)
-    throw ground_motion_error(in.name(), 0, std::to_string(acc.size()) +
-                                                " acceleration samples: expected at least 2");
+    throw ground_motion_error(
+        in.name(), 0, std::to_string(acc.size()) + " acceleration samples: expected at least 2");
   for (double& a : acc) {
     a *= factor;
     if (!std::isfinite(a))
-      throw ground_motion_error(in.name(), 0, "acceleration overflows after unit conversion: expected finite values");
+      throw ground_motion_error(
+          in.name(), 0, "acceleration overflows after unit conversion: expected finite values");
   }
   loading::ground_motion g;
   g.name = std::filesystem::path(in.name()).filename().string();
@@ -242,19 +250,21 @@ inline std::vector<double> uniform_times(const lines& in, std::size_t n, double 
   std::vector<double> t(n);
   for (std::size_t k = 0; k < n; ++k) t[k] = static_cast<double>(k) * dt;
   if (n > 1 && !(t[n - 1] > t[n - 2]))
-    throw ground_motion_error(in.name(), 0, "time step too small for the sample count: expected increasing times");
+    throw ground_motion_error(
+        in.name(), 0, "time step too small for the sample count: expected increasing times");
   return t;
 }
 
 }  // namespace detail::gm
 
 /// PEER NGA .AT2 (see the file comment). unit: that of the values (g in PEER files).
-[[nodiscard]] inline loading::ground_motion read_at2(const std::filesystem::path& path,
-                                                     loading::accel_unit unit = loading::accel_unit::g) {
+[[nodiscard]] inline loading::ground_motion read_at2(
+    const std::filesystem::path& path, loading::accel_unit unit = loading::accel_unit::g) {
   detail::gm::lines in(path);
   std::string s;
   for (int k = 0; k < 4; ++k)
-    if (!in.next(s)) in.fail("file ends in the header: expected 4 header lines (the 4th with NPTS and DT)");
+    if (!in.next(s))
+      in.fail("file ends in the header: expected 4 header lines (the 4th with NPTS and DT)");
   // line 4
   const std::string l = detail::gm::lower(s);
   std::optional<double> npts, dt;
@@ -322,8 +332,9 @@ inline std::vector<double> uniform_times(const lines& in, std::size_t n, double 
           den = detail::gm::first_number(l, g + 6);
         }
         if (!num || !den || !(*den != 0))
-          in.fail("scale factor line " + detail::gm::shown(s) +
-                  ": expected 'Scale Factor  3920(gal)/6182761' (a number, (gal)/, a non-zero number)");
+          in.fail(
+              "scale factor line " + detail::gm::shown(s) +
+              ": expected 'Scale Factor  3920(gal)/6182761' (a number, (gal)/, a non-zero number)");
       }
       continue;
     }
@@ -335,23 +346,26 @@ inline std::vector<double> uniform_times(const lines& in, std::size_t n, double 
       counts.push_back(*v);
     }
   }
-  if (!freq) throw ground_motion_error(in.name(), 0, "no 'Sampling Freq(Hz)' header line: expected one");
+  if (!freq)
+    throw ground_motion_error(in.name(), 0, "no 'Sampling Freq(Hz)' header line: expected one");
   if (!num) throw ground_motion_error(in.name(), 0, "no 'Scale Factor' header line: expected one");
   if (counts.size() < 2)
-    throw ground_motion_error(in.name(), 0, std::to_string(counts.size()) + " data values: expected at least 2");
+    throw ground_motion_error(in.name(), 0,
+                              std::to_string(counts.size()) + " data values: expected at least 2");
   const double f = *num / *den;
   double mean = 0;
   for (const double c : counts) mean += c * f;
   mean /= static_cast<double>(counts.size());
   for (double& c : counts) c = c * f - mean;  // gal
   auto t = detail::gm::uniform_times(in, counts.size(), 1.0 / *freq);
-  return detail::gm::finish(in, std::move(t), std::move(counts), loading::to_si(loading::accel_unit::gal));
+  return detail::gm::finish(in, std::move(t), std::move(counts),
+                            loading::to_si(loading::accel_unit::gal));
 }
 
 /// JMA strong-motion CSV (see the file comment). `unit` overrides the header's UNIT.
-[[nodiscard]] inline loading::ground_motion read_jma_csv(const std::filesystem::path& path,
-                                                         jma_component component = jma_component::ns,
-                                                         std::optional<loading::accel_unit> unit = {}) {
+[[nodiscard]] inline loading::ground_motion read_jma_csv(
+    const std::filesystem::path& path, jma_component component = jma_component::ns,
+    std::optional<loading::accel_unit> unit = {}) {
   detail::gm::lines in(path);
   std::string s;
   std::optional<double> rate;
@@ -370,7 +384,8 @@ inline std::vector<double> uniform_times(const lines& in, std::size_t n, double 
     }
     if (!numeric) {
       if (data)
-        in.fail("line " + detail::gm::shown(s) + ": expected three comma-separated numbers NS,EW,UD");
+        in.fail("line " + detail::gm::shown(s) +
+                ": expected three comma-separated numbers NS,EW,UD");
       const std::string l = detail::gm::lower(s);
       if (const auto k = l.find("sampling rate"); k != std::string::npos) {
         rate = detail::gm::first_number(l, k + 13);
@@ -385,7 +400,8 @@ inline std::vector<double> uniform_times(const lines& in, std::size_t n, double 
         try {
           header_unit = loading::parse_accel_unit(u);
         } catch (const std::invalid_argument&) {
-          in.fail("unit line " + detail::gm::shown(s) + ": expected 'UNIT = gal' (gal, g or m/s^2)");
+          in.fail("unit line " + detail::gm::shown(s) +
+                  ": expected 'UNIT = gal' (gal, g or m/s^2)");
         }
       }
       continue;
@@ -394,10 +410,12 @@ inline std::vector<double> uniform_times(const lines& in, std::size_t n, double 
     detail::gm::check_count(in, acc.size());
     acc.push_back(*v[col]);
   }
-  if (!rate) throw ground_motion_error(in.name(), 0, "no 'SAMPLING RATE' header line: expected one");
+  if (!rate)
+    throw ground_motion_error(in.name(), 0, "no 'SAMPLING RATE' header line: expected one");
   const auto u = unit ? *unit : header_unit.value_or(loading::accel_unit::gal);
   if (acc.size() < 2)
-    throw ground_motion_error(in.name(), 0, std::to_string(acc.size()) + " data lines: expected at least 2");
+    throw ground_motion_error(in.name(), 0,
+                              std::to_string(acc.size()) + " data lines: expected at least 2");
   auto t = detail::gm::uniform_times(in, acc.size(), 1.0 / *rate);
   return detail::gm::finish(in, std::move(t), std::move(acc), loading::to_si(u));
 }
@@ -442,16 +460,19 @@ inline std::vector<double> uniform_times(const lines& in, std::size_t n, double 
     const std::filesystem::path& path, record_format format,
     std::optional<loading::accel_unit> unit = {}, jma_component component = jma_component::ns) {
   switch (format) {
-    case record_format::at2: return read_at2(path, unit.value_or(loading::accel_unit::g));
+    case record_format::at2:
+      return read_at2(path, unit.value_or(loading::accel_unit::g));
     case record_format::knet:
       if (unit && *unit != loading::accel_unit::gal)
         throw std::invalid_argument("K-NET records are in gal by their scale factor: unit " +
                                     std::string(loading::to_string(*unit)) + " cannot be applied");
       return read_knet(path);
-    case record_format::jma: return read_jma_csv(path, component, unit);
+    case record_format::jma:
+      return read_jma_csv(path, component, unit);
     case record_format::plain:
       if (!unit)
-        throw std::invalid_argument("plain two-column records need an explicit unit (g, gal or m/s^2)");
+        throw std::invalid_argument(
+            "plain two-column records need an explicit unit (g, gal or m/s^2)");
       return read_plain(path, *unit);
   }
   throw std::invalid_argument("unknown record format");

@@ -74,8 +74,9 @@ struct basic_angular {
   static void validate(const reference<S, D>& ref) {
     using std::abs;
     const S r = ref.cos0 * ref.cos0 + ref.sin0 * ref.sin0;
-    detail::require(detail::is_finite(r) && abs(r - S(1)) < S(16) * std::numeric_limits<S>::epsilon(),
-                    "angular spring reference cos^2 + sin^2", r, "1 (use angular::from_angle)");
+    detail::require(
+        detail::is_finite(r) && abs(r - S(1)) < S(16) * std::numeric_limits<S>::epsilon(),
+        "angular spring reference cos^2 + sin^2", r, "1 (use angular::from_angle)");
   }
 
   template <class S, int D>
@@ -111,8 +112,7 @@ struct basic_angular {
   /// Small-displacement stiffness at x: k g g^T (the M d2theta/dx2 part vanishes at rest).
   template <class S, int D>
   static Eigen::Matrix<S, 3 * D, 3 * D> stiffness_matrix(const reference<S, D>& ref,
-                                                         const std::array<vec<S, D>, 3>& x,
-                                                         S k) {
+                                                         const std::array<vec<S, D>, 3>& x, S k) {
     const auto m = measure(ref, x);
     Eigen::Matrix<S, 3 * D, 1> g;
     g << m.gradient[0], m.gradient[1], m.gradient[2];

@@ -72,8 +72,7 @@ struct axial {
   /// k (the material part k g g^T; the geometric part P/L (I - n n^T) vanishes at rest).
   template <class S, int D>
   static Eigen::Matrix<S, 2 * D, 2 * D> stiffness_matrix(const reference<S, D>& ref,
-                                                         const std::array<vec<S, D>, 2>& x,
-                                                         S k) {
+                                                         const std::array<vec<S, D>, 2>& x, S k) {
     const auto m = measure(ref, x);
     Eigen::Matrix<S, 2 * D, 1> g;
     g << m.gradient[0], m.gradient[1];

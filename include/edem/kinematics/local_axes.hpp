@@ -55,9 +55,8 @@ struct projected_component {
       C == joint_component::axial ? "axial_component" : "shear_component";
   // whole labels as literals: building them with std::string + trips a false
   // -Warray-bounds of GCC 12 at -O2
-  static constexpr const char* direction_label = C == joint_component::axial
-                                                     ? "axial_component direction"
-                                                     : "shear_component direction";
+  static constexpr const char* direction_label =
+      C == joint_component::axial ? "axial_component direction" : "shear_component direction";
   static constexpr const char* offset_label = C == joint_component::axial
                                                   ? "axial_component offset s0 [m]"
                                                   : "shear_component offset s0 [m]";
@@ -110,8 +109,7 @@ struct projected_component {
   /// k [n n^T, -n n^T; -n n^T, n n^T]: exact for all positions (d is linear in x).
   template <class S, int D>
   static Eigen::Matrix<S, 2 * D, 2 * D> stiffness_matrix(const reference<S, D>& ref,
-                                                         const std::array<vec<S, D>, 2>&,
-                                                         S k) {
+                                                         const std::array<vec<S, D>, 2>&, S k) {
     const Eigen::Matrix<S, D, D> nn = k * ref.direction * ref.direction.transpose();
     Eigen::Matrix<S, 2 * D, 2 * D> K;
     K << nn, -nn, -nn, nn;

@@ -70,8 +70,7 @@ struct slip {
   /// At zero slip the joint is isotropic: k [I -I; -I I].
   template <class S, int D>
   static Eigen::Matrix<S, 2 * D, 2 * D> stiffness_matrix(const reference<S, D>&,
-                                                         const std::array<vec<S, D>, 2>&,
-                                                         S k) {
+                                                         const std::array<vec<S, D>, 2>&, S k) {
     Eigen::Matrix<S, 2 * D, 2 * D> K;
     const auto I = Eigen::Matrix<S, D, D>::Identity();
     K << k * I, -k * I, -k * I, k * I;

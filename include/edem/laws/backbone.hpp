@@ -40,9 +40,12 @@ enum class continuation : std::uint8_t {
 
 inline const char* to_string(continuation c) {
   switch (c) {
-    case continuation::fracture: return "fracture";
-    case continuation::hold: return "hold";
-    case continuation::extend: return "extend";
+    case continuation::fracture:
+      return "fracture";
+    case continuation::hold:
+      return "hold";
+    case continuation::extend:
+      return "extend";
   }
   return "?";
 }
@@ -118,8 +121,7 @@ namespace detail {
 template <class S, std::size_t N>
 void validate_backbone(const std::string& who, const backbone<S, N>& b,
                        std::size_t descending_from) {
-  require(b.n >= 1 && b.n <= N, who + " number of points", b.n,
-          "1.." + std::to_string(N));
+  require(b.n >= 1 && b.n <= N, who + " number of points", b.n, "1.." + std::to_string(N));
   for (std::size_t k = 0; k < b.n; ++k) {
     const std::string dk = who + " D" + std::to_string(k + 1) + " [m]";
     const std::string pk = who + " P" + std::to_string(k + 1) + " [N]";
@@ -139,8 +141,7 @@ void validate_backbone(const std::string& who, const backbone<S, N>& b,
     }
   }
   if (b.past == continuation::extend && b.n >= 2) {
-    require(b.p[b.n - 1] >= b.p[b.n - 2], who + " P" + std::to_string(b.n) + " [N]",
-            b.p[b.n - 1],
+    require(b.p[b.n - 1] >= b.p[b.n - 2], who + " P" + std::to_string(b.n) + " [N]", b.p[b.n - 1],
             "a value >= P" + std::to_string(b.n - 1) + " = " + show(b.p[b.n - 2]) +
                 " when the last slope is extended (a descending extension would reach zero "
                 "and reverse the force); use continuation::hold or fracture");

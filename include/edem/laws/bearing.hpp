@@ -60,9 +60,9 @@ struct bearing {
     detail::require_positive("bearing P1 [N]", p.p1);
     detail::require(detail::is_finite(p.d2) && p.d2 > p.d1, "bearing D2 [m]", p.d2,
                     "a finite value > D1 = " + detail::show(p.d1));
-    detail::require(detail::is_finite(p.p2) && p.p2 >= p.p1, "bearing P2 [N]", p.p2,
-                    "a finite value >= P1 = " + detail::show(p.p1) +
-                        " (the embedment branch may not descend)");
+    detail::require(
+        detail::is_finite(p.p2) && p.p2 >= p.p1, "bearing P2 [N]", p.p2,
+        "a finite value >= P1 = " + detail::show(p.p1) + " (the embedment branch may not descend)");
     // unloading runs along the initial stiffness, so the envelope may not rise above it
     const S k = p.p1 / p.d1;
     const S k2 = (p.p2 - p.p1) / (p.d2 - p.d1);

@@ -12,7 +12,6 @@
 
 #include "../concepts.hpp"
 
-
 namespace edem {
 
 template <class Law>
@@ -44,9 +43,7 @@ struct breakable {
     return Law::evaluate(p, st, d);
   }
   template <class S>
-  static S energy(const params<S>& p, const state<S>& st, S d)
-    requires LawWithEnergy<Law, S>
-  {
+  static S energy(const params<S>& p, const state<S>& st, S d) requires LawWithEnergy<Law, S> {
     return Law::energy(p, st, d);
   }
 };

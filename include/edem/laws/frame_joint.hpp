@@ -67,14 +67,12 @@ class frame_joints {
   /// Adds a joint between nodes i and j (current positions give s0 = x_j - x_i) with the
   /// member axis `axis` (any length; in 2-D the shear direction is perp(axis)).
   frame_joint add(index_t i, index_t j, const vector& axis, const axial_params& axial_p,
-                  const shear_params& shear_p)
-    requires(dim == 2)
-  {
+                  const shear_params& shear_p) requires(dim == 2) {
     const vector s0 = m_model->particles().position(j) - m_model->particles().position(i);
     const auto a = m_model->template add<AxialSpring>({i, j}, axial_p,
                                                       local_axes::axial<scalar, dim>(axis, s0));
-    const auto s = m_model->template add<ShearSpring>({i, j}, shear_p,
-                                                      local_axes::shear<scalar>(axis, s0));
+    const auto s =
+        m_model->template add<ShearSpring>({i, j}, shear_p, local_axes::shear<scalar>(axis, s0));
     return link(a, s);
   }
 

@@ -107,8 +107,7 @@ void require_below_initial_line(const char* rule, const char* side, const B& b) 
   const auto k0 = b.initial_stiffness();
   for (std::size_t k = 1; k < b.n; ++k) {
     require(b.p[k] <= k0 * b.d[k],
-            std::string(rule) + ": envelope (" + side + " side) P" + std::to_string(k + 1) +
-                " [N]",
+            std::string(rule) + ": envelope (" + side + " side) P" + std::to_string(k + 1) + " [N]",
             b.p[k],
             "<= P1/D1 * D" + std::to_string(k + 1) + " = " + show(k0 * b.d[k]) +
                 " (the envelope must not rise above the initial-stiffness line)");
@@ -313,9 +312,7 @@ struct hysteretic {
 
   /// Stored energy (J), only for the path-independent `monotonic` rule (see file comment).
   template <class S>
-  static S energy(const params<S>& p, const state<S>&, S d)
-    requires(Rule::elastic)
-  {
+  static S energy(const params<S>& p, const state<S>&, S d) requires(Rule::elastic) {
     return envelope_energy(p, d);
   }
 };

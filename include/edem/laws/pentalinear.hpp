@@ -75,12 +75,11 @@ struct pentalinear_envelope {
     // The compression points are named D4, D5, P4, P5 as in the paper.
     const backbone<S, 2> c = negative(p);
     detail::require_positive("pentalinear compression D4 [m]", c.d[0]);
-    detail::require(detail::is_finite(c.d[1]) && c.d[1] > c.d[0],
-                    "pentalinear compression D5 [m]", c.d[1],
-                    "a finite value > D4 = " + detail::show(c.d[0]));
+    detail::require(detail::is_finite(c.d[1]) && c.d[1] > c.d[0], "pentalinear compression D5 [m]",
+                    c.d[1], "a finite value > D4 = " + detail::show(c.d[0]));
     detail::require_positive("pentalinear compression P4 [N]", c.p[0]);
-    detail::require(detail::is_finite(c.p[1]) && c.p[1] >= c.p[0],
-                    "pentalinear compression P5 [N]", c.p[1],
+    detail::require(detail::is_finite(c.p[1]) && c.p[1] >= c.p[0], "pentalinear compression P5 [N]",
+                    c.p[1],
                     "a finite value >= P4 = " + detail::show(c.p[0]) +
                         " (the embedment branch may not descend)");
   }

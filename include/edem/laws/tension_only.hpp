@@ -54,9 +54,7 @@ struct tension_only {
     return {std::max(r.force, S(0)), r.broken};
   }
   template <class S>
-  static S energy(const params<S>& p, const state<S>& st, S d)
-    requires LawWithEnergy<Law, S>
-  {
+  static S energy(const params<S>& p, const state<S>& st, S d) requires LawWithEnergy<Law, S> {
     return Law::energy(p, st, std::max(d, S(0)));
   }
 };

@@ -54,18 +54,24 @@ enum class accel_unit { g, gal, m_per_s2 };
 /// Factor to m/s^2.
 [[nodiscard]] constexpr double to_si(accel_unit u) noexcept {
   switch (u) {
-    case accel_unit::g: return standard_gravity;
-    case accel_unit::gal: return 0.01;
-    case accel_unit::m_per_s2: return 1.0;
+    case accel_unit::g:
+      return standard_gravity;
+    case accel_unit::gal:
+      return 0.01;
+    case accel_unit::m_per_s2:
+      return 1.0;
   }
   return 1.0;
 }
 
 [[nodiscard]] constexpr std::string_view to_string(accel_unit u) noexcept {
   switch (u) {
-    case accel_unit::g: return "g";
-    case accel_unit::gal: return "gal";
-    case accel_unit::m_per_s2: return "m/s^2";
+    case accel_unit::g:
+      return "g";
+    case accel_unit::gal:
+      return "gal";
+    case accel_unit::m_per_s2:
+      return "m/s^2";
   }
   return "?";
 }
@@ -83,9 +89,9 @@ enum class accel_unit { g, gal, m_per_s2 };
 
 /// A sampled ground acceleration: time [s] strictly increasing, accel [m/s^2] finite.
 struct ground_motion {
-  std::string name;            ///< file name or generator
-  std::vector<double> time;    ///< s
-  std::vector<double> accel;   ///< m/s^2
+  std::string name;           ///< file name or generator
+  std::vector<double> time;   ///< s
+  std::vector<double> accel;  ///< m/s^2
 };
 
 /// Throws std::invalid_argument unless sizes match, >= 2 samples, time finite and strictly
@@ -154,7 +160,8 @@ class interpolated_record {
     const double dt = (m_g.time.back() - m_g.time.front()) / n;
     m_uniform = true;
     for (std::size_t k = 0; k < m_g.time.size() && m_uniform; ++k)
-      m_uniform = std::abs(m_g.time[k] - (m_g.time.front() + static_cast<double>(k) * dt)) <= 1e-9 * dt;
+      m_uniform =
+          std::abs(m_g.time[k] - (m_g.time.front() + static_cast<double>(k) * dt)) <= 1e-9 * dt;
     m_dt = dt;
   }
   [[nodiscard]] double operator()(double t) const {

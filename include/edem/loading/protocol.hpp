@@ -125,7 +125,8 @@ inline protocol japanese_reversed_cyclic(double height, double rate,
   detail::require_positive("Japanese protocol wall height [m]", height);
   detail::require_non_negative("Japanese protocol final angle [rad]", final_angle);
   std::vector<amplitude_step> m;
-  for (const double inv : {450.0, 300.0, 200.0, 150.0, 100.0, 75.0, 50.0}) m.push_back({1.0 / inv, 3});
+  for (const double inv : {450.0, 300.0, 200.0, 150.0, 100.0, 75.0, 50.0})
+    m.push_back({1.0 / inv, 3});
   return from_multiples("japanese_reversed_cyclic", m, height, rate, final_angle);
 }
 
@@ -167,12 +168,12 @@ inline protocol curee_basic(double delta, double rate, double last_multiple = 2.
 
 /// One cycle (or the final push) of a history: for per-cycle energies and plots.
 struct cycle_info {
-  std::size_t step = 0;   ///< index into protocol::steps (steps.size() for the push)
-  int repetition = 0;     ///< 0-based cycle number within the step
-  double amplitude = 0;   ///< m
-  double t_begin = 0;     ///< s
-  double t_end = 0;       ///< s
-  bool push = false;      ///< the final monotonic push
+  std::size_t step = 0;  ///< index into protocol::steps (steps.size() for the push)
+  int repetition = 0;    ///< 0-based cycle number within the step
+  double amplitude = 0;  ///< m
+  double t_begin = 0;    ///< s
+  double t_end = 0;      ///< s
+  bool push = false;     ///< the final monotonic push
 };
 
 /// The piecewise linear displacement history u(t) [m] of a protocol (see the file comment).
@@ -223,8 +224,8 @@ class cyclic_history {
     return [self](double t) { return (*self)(t); };
   }
 
-  [[nodiscard]] double duration() const { return m_t.back(); }        ///< s
-  [[nodiscard]] double max_amplitude() const {                        ///< m
+  [[nodiscard]] double duration() const { return m_t.back(); }  ///< s
+  [[nodiscard]] double max_amplitude() const {                  ///< m
     double a = 0;
     for (const double u : m_u) a = std::max(a, std::abs(u));
     return a;

@@ -43,7 +43,8 @@ inline std::size_t sample_count(double duration, double dt, const char* who) {
 }  // namespace detail_synth
 
 /// A sin(2 pi t / T) on [0, duration].
-[[nodiscard]] inline ground_motion sine(double amplitude, double period, double duration, double dt) {
+[[nodiscard]] inline ground_motion sine(double amplitude, double period, double duration,
+                                        double dt) {
   detail::require_finite("sine amplitude [m/s^2]", amplitude);
   detail::require_positive("sine period [s]", period);
   detail::require(dt <= period / 10, "sine time step dt [s]", dt, "<= period / 10");
@@ -132,8 +133,10 @@ struct filtered_noise_options {
   for (std::size_t k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * dt;
     double e = 1;
-    if (t < o.rise) e = (t / o.rise) * (t / o.rise);
-    else if (t > o.strong_end) e = std::exp(-o.decay * (t - o.strong_end));
+    if (t < o.rise)
+      e = (t / o.rise) * (t / o.rise);
+    else if (t > o.strong_end)
+      e = std::exp(-o.decay * (t - o.strong_end));
     a[k] *= e;
   }
   auto g = uniform_record("filtered_noise(seed " + std::to_string(seed) + ")", dt, std::move(a));

@@ -38,8 +38,8 @@ class constraint_set {
   }
   void prescribe(index_t i, int k, std::function<S(S)> displacement) {
     check_not_driven(i, k, "prescribe");
-    detail::require(static_cast<bool>(displacement), "prescribed displacement function",
-                    "empty", "a callable u(t) [m]");
+    detail::require(static_cast<bool>(displacement), "prescribed displacement function", "empty",
+                    "a callable u(t) [m]");
     m_prescribed.push_back({i, k, std::move(displacement)});
   }
 
@@ -127,8 +127,8 @@ class constraint_set {
                          [&](const auto& d) { return d.i == i && d.k == k; });
     };
     detail::require(!taken(m_fixed) && !taken(m_prescribed),
-                    std::string(action) + ": coordinate " + std::to_string(k) + " of particle",
-                    i, "a coordinate that is not already fixed or prescribed");
+                    std::string(action) + ": coordinate " + std::to_string(k) + " of particle", i,
+                    "a coordinate that is not already fixed or prescribed");
   }
 
   std::vector<fixed_dof> m_fixed;

@@ -57,17 +57,16 @@ struct damping_coefficients {
       for (std::size_t a = 0; a < Store::n_nodes; ++a) {
         const auto idx = static_cast<Eigen::Index>(a) * D;
         const Eigen::Matrix<S, D, D> block = Ke.template block<D, D>(idx, idx);
-        const S w = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<S, D, D>>(
-                        block, Eigen::EigenvaluesOnly)
-                        .eigenvalues()
-                        .maxCoeff();
+        const S w =
+            Eigen::SelfAdjointEigenSolver<Eigen::Matrix<S, D, D>>(block, Eigen::EigenvaluesOnly)
+                .eigenvalues()
+                .maxCoeff();
         node_k[static_cast<std::size_t>(st.nodes[s][a])] += k0 * w;
         inv_m_eff += w * p.inv_mass[static_cast<std::size_t>(st.nodes[s][a])];
       }
       if constexpr (Damping::per_spring)
-        st.dashpot[s] = inv_m_eff > S(0)
-                            ? Damping::spring_coefficient(params, S(1) / inv_m_eff, k0)
-                            : S(0);
+        st.dashpot[s] =
+            inv_m_eff > S(0) ? Damping::spring_coefficient(params, S(1) / inv_m_eff, k0) : S(0);
     }
   }
 };

@@ -23,21 +23,25 @@ namespace edem {
 /// library) or any N at least the model's: a smaller event converts to a larger one.
 template <class S, std::size_t N = 3>
 struct fracture_event {
-  std::size_t store = 0;    ///< index of the spring type in the model's spring list
-  std::size_t spring = 0;   ///< index of the spring in its store (stays valid: tombstones)
-  int arity = 0;            ///< number of valid entries in `nodes`
+  std::size_t store = 0;           ///< index of the spring type in the model's spring list
+  std::size_t spring = 0;          ///< index of the spring in its store (stays valid: tombstones)
+  int arity = 0;                   ///< number of valid entries in `nodes`
   std::array<index_t, N> nodes{};  ///< particle indices
-  std::uint64_t step = 0;   ///< step in which the law reported fracture
-  S time{};                 ///< s, time at which the forces of that step were evaluated
-  S deformation{};          ///< m or rad, deformation that broke the spring
-  S force_before{};         ///< N or N m, force the spring carried in the step before
+  std::uint64_t step = 0;          ///< step in which the law reported fracture
+  S time{};                        ///< s, time at which the forces of that step were evaluated
+  S deformation{};                 ///< m or rad, deformation that broke the spring
+  S force_before{};                ///< N or N m, force the spring carried in the step before
 
   fracture_event() = default;
   template <std::size_t M>
-    requires(M < N)
-  fracture_event(const fracture_event<S, M>& e)  // NOLINT: implicit, widening
-      : store(e.store), spring(e.spring), arity(e.arity), step(e.step), time(e.time),
-        deformation(e.deformation), force_before(e.force_before) {
+  requires(M < N) fracture_event(const fracture_event<S, M>& e)  // NOLINT: implicit, widening
+      : store(e.store),
+        spring(e.spring),
+        arity(e.arity),
+        step(e.step),
+        time(e.time),
+        deformation(e.deformation),
+        force_before(e.force_before) {
     for (std::size_t a = 0; a < M; ++a) nodes[a] = e.nodes[a];
   }
 };

@@ -62,9 +62,9 @@ class fracture_links {
 template <class Stores, class F>
 void visit_store(Stores& stores, std::size_t store, F&& f) {
   [&]<std::size_t... I>(std::index_sequence<I...>) {
-    ((I == store ? (f(std::integral_constant<std::size_t, I>{}, std::get<I>(stores)), 0) : 0),
-     ...);
-  }(std::make_index_sequence<std::tuple_size_v<Stores>>{});
+    ((I == store ? (f(std::integral_constant<std::size_t, I>{}, std::get<I>(stores)), 0) : 0), ...);
+  }
+  (std::make_index_sequence<std::tuple_size_v<Stores>>{});
 }
 
 /// Reports and clears every store's newly_broken records, counting them in `count`; after
@@ -73,8 +73,8 @@ void visit_store(Stores& stores, std::size_t store, F&& f) {
 /// its deformation at the end of the step and the force it carried in the step.
 template <std::size_t MaxArity, class Model, class Stores, class Observer, class S>
 void report_fractures(Model& model, Stores& stores,
-                      const fracture_links<std::tuple_size_v<Stores>>& links,
-                      Observer& observer, std::uint64_t step, S time, std::size_t& count) {
+                      const fracture_links<std::tuple_size_v<Stores>>& links, Observer& observer,
+                      std::uint64_t step, S time, std::size_t& count) {
   using target = typename fracture_links<std::tuple_size_v<Stores>>::target;
   using event = fracture_event<S, MaxArity>;
   constexpr bool observed = requires(event e) { observer.on_fracture(model, e); };
@@ -125,7 +125,8 @@ void report_fractures(Model& model, Stores& stores,
   };
   [&]<std::size_t... I>(std::index_sequence<I...>) {
     (one_store(std::integral_constant<std::size_t, I>{}, std::get<I>(stores)), ...);
-  }(std::make_index_sequence<std::tuple_size_v<Stores>>{});
+  }
+  (std::make_index_sequence<std::tuple_size_v<Stores>>{});
 }
 
 }  // namespace edem::detail

@@ -16,8 +16,8 @@
 #include "../detail/require.hpp"
 #include "../detail/type_list.hpp"
 #include "assembly/common.hpp"
-#include "checks.hpp"
 #include "assembly/force_assembly.hpp"
+#include "checks.hpp"
 #include "constraints.hpp"
 #include "events.hpp"
 #include "fracture.hpp"
@@ -47,8 +47,8 @@ struct damping_coefficients;
 }  // namespace detail
 
 EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.hpp)
-template <class S, int D, class Damping, class Integrator, class... Springs>
-class model {
+    template <class S, int D, class Damping, class Integrator, class... Springs>
+    class model {
   static_assert(std::is_floating_point_v<S> || !std::is_integral_v<S>,
                 "edem::model: the scalar type must be a floating-point-like type");
   static_assert(D == 2 || D == 3, "edem::model: dimension must be 2 or 3");
@@ -67,8 +67,7 @@ class model {
   using particles_type = particle_set<S, D>;
   using vector = vec<S, D>;
   template <class Spring>
-  using store_type =
-      spring_store<S, D, typename Spring::kinematics, typename Spring::law>;
+  using store_type = spring_store<S, D, typename Spring::kinematics, typename Spring::law>;
   using stores_type = std::tuple<store_type<Springs>...>;
   template <class Spring>
   static constexpr std::size_t store_index = detail::index_of<Spring, Springs...>();
@@ -117,8 +116,9 @@ class model {
   /// right after it and counted by broken_count(). Links chain (a spring may have several).
   template <class SpringA, class SpringB>
   void link_fracture(std::size_t k_a, std::size_t k_b) {
-    static_assert(store_index<SpringA> < sizeof...(Springs) && store_index<SpringB> < sizeof...(Springs),
-                  "edem::model::link_fracture: a spring type is not in the model's spring list");
+    static_assert(
+        store_index<SpringA> < sizeof...(Springs) && store_index<SpringB> < sizeof...(Springs),
+        "edem::model::link_fracture: a spring type is not in the model's spring list");
     detail::check_index(k_a, springs<SpringA>().size(), "fracture link: first spring index");
     detail::check_index(k_b, springs<SpringB>().size(), "fracture link: second spring index");
     m_links.link(store_index<SpringA>, k_a, store_index<SpringB>, k_b);
@@ -302,9 +302,9 @@ class model {
       });
     }
     if constexpr (Integrator::forces_at_end)
-      m_constraints.apply(m_particles, m_time, m_dt);          // x(n+1) is known here
+      m_constraints.apply(m_particles, m_time, m_dt);              // x(n+1) is known here
     m_constraints.apply_prescribed_motion(m_particles, t_forces);  // driven nodes at force time
-    const auto integrate = [&](std::size_t b, std::size_t e) {  // damping + integration
+    const auto integrate = [&](std::size_t b, std::size_t e) {     // damping + integration
       Integrator::template after_forces<damped>(m_particles, m_dt, b, e);
       m_finite.mark(m_particles, b / detail::block_size, b, e);  // x is final here
     };
@@ -318,7 +318,8 @@ class model {
     ++m_step;
     // a non-finite position throws (constrained coordinates are set after the blocks')
     m_finite.check(m_particles, this_step, !m_constraints.prescribed_finite(m_particles));
-    detail::report_fractures<max_arity>(*this, m_stores, m_links, observer, this_step, this_time, m_broken);
+    detail::report_fractures<max_arity>(*this, m_stores, m_links, observer, this_step, this_time,
+                                        m_broken);
     if constexpr (requires { observer.on_step(*this); }) observer.on_step(*this);
   }
 

@@ -53,8 +53,8 @@ class finite_check {
       if (!detail::is_finite(x[r])) {
         const auto i = static_cast<index_t>(r / D);
         throw nonfinite_state(step, i,
-                              "non-finite state in step " + std::to_string(step) +
-                                  ": particle " + std::to_string(i) + " has position " +
+                              "non-finite state in step " + std::to_string(step) + ": particle " +
+                                  std::to_string(i) + " has position " +
                                   detail::show(p.position(i)) +
                                   " (the run is unstable or a law returned a non-finite "
                                   "force; check dt against stable_dt() and the parameters)");

@@ -36,7 +36,10 @@ struct progress_options {
 class progress_printer {
  public:
   explicit progress_printer(std::ostream& out, progress_options o = {})
-      : m_out(&out), m_o(std::move(o)), m_start(std::chrono::steady_clock::now()), m_last(m_start) {}
+      : m_out(&out),
+        m_o(std::move(o)),
+        m_start(std::chrono::steady_clock::now()),
+        m_last(m_start) {}
 
   template <class Model>
   void on_step(const Model& m) {

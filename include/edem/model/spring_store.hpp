@@ -297,8 +297,9 @@ struct spring_store {
 
   /// Builds the incidence lists and sizes the buffers (after any change of topology).
   void prepare_buffers(std::size_t particles, std::size_t threads) {
-    detail::require(size() < static_cast<std::size_t>(std::numeric_limits<index_t>::max()) / n_nodes,
-                    "springs in one store", size(), "fewer than (2^31 - 1) / arity");
+    detail::require(
+        size() < static_cast<std::size_t>(std::numeric_limits<index_t>::max()) / n_nodes,
+        "springs in one store", size(), "fewer than (2^31 - 1) / arity");
     contribution.assign(size() * slot_size, S(0));
     incidence_start.assign(particles + 1, 0);
     for (const auto& n : nodes)
@@ -350,7 +351,8 @@ struct spring_store {
       return 0;
     }
     const auto owner = [&](index_t i) {
-      const auto it = std::upper_bound(bounds.begin() + 1, bounds.end(), static_cast<std::size_t>(i));
+      const auto it =
+          std::upper_bound(bounds.begin() + 1, bounds.end(), static_cast<std::size_t>(i));
       return static_cast<std::size_t>(it - (bounds.begin() + 1));
     };
     std::vector<std::array<std::size_t, n_nodes>> own(size());
@@ -435,14 +437,12 @@ struct spring_store {
     std::sort(newly_broken.begin(), newly_broken.end(),
               [](const break_record& a, const break_record& b) {
                 const std::size_t left = a.spring, right = b.spring;  // (a.spring < would parse
-                return left < right;                                 // as edem::spring<...>)
+                return left < right;                                  // as edem::spring<...>)
               });
   }
 
   /// Energy stored in intact springs (laws that state one).
-  [[nodiscard]] S energy(const particle_set<S, D>& p) const
-    requires LawWithEnergy<Lw, S>
-  {
+  [[nodiscard]] S energy(const particle_set<S, D>& p) const requires LawWithEnergy<Lw, S> {
     S e = S(0);
     for (std::size_t s = 0; s < size(); ++s) {
       if (broken[s]) continue;

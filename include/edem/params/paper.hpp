@@ -22,7 +22,8 @@
 /// - Since P3 (< 0.8 P2) is the load AT D3, D3 must lie past the 0.8 Pmax point: 25 mm is
 ///   in the middle of the 20-30 mm range and keeps D3 - D2 (10 mm) of the same order as the
 ///   frame joints' (5-20 mm in Table 2).
-/// Pass your own D3 [m] to cn50() and report the sensitivity (docs/method.md section 5 asks for it).
+/// Pass your own D3 [m] to cn50() and report the sensitivity (docs/method.md section 5 asks for
+/// it).
 ///
 /// Table 2's compression side (P4, P5, D4, D5: wood embedment) continues past D5 as the
 /// paper does not say: `continuation::hold` by default, `continuation::extend` on request.
@@ -51,8 +52,9 @@ inline constexpr double cn50_d3_default_mm = 25.0;
 /// D3 [m] defaults to cn50_d3_default_mm (assumption). Throws if d3 <= D2.
 template <class S = double>
 trilinear::params<S> cn50(S d3 = table_mm<S>(cn50_d3_default_mm)) {
-  const trilinear::params<S> p{table_mm<S>(0.6), table_kN<S>(0.75), table_mm<S>(15.0),
-                               table_kN<S>(1.75), d3,                table_kN<S>(1.25)};
+  const trilinear::params<S> p{
+      table_mm<S>(0.6), table_kN<S>(0.75), table_mm<S>(15.0), table_kN<S>(1.75), d3,
+      table_kN<S>(1.25)};
   trilinear::validate(p);
   return p;
 }
@@ -63,14 +65,13 @@ namespace edem::detail {
 /// One row of Table 2 (kN, mm) as pentalinear params in SI.
 template <class S>
 pentalinear::params<S> paper_table2_row(double P1, double P2, double P3, double P4, double P5,
-                                  double D1, double D2, double D3, double D4, double D5,
-                                  continuation beyond_d5) {
+                                        double D1, double D2, double D3, double D4, double D5,
+                                        continuation beyond_d5) {
   using paper::table_kN;
   using paper::table_mm;
-  const pentalinear::params<S> p{table_mm<S>(D1), table_kN<S>(P1), table_mm<S>(D2),
-                                 table_kN<S>(P2), table_mm<S>(D3), table_kN<S>(P3),
-                                 table_mm<S>(D4), table_kN<S>(P4), table_mm<S>(D5),
-                                 table_kN<S>(P5), beyond_d5};
+  const pentalinear::params<S> p{table_mm<S>(D1), table_kN<S>(P1), table_mm<S>(D2), table_kN<S>(P2),
+                                 table_mm<S>(D3), table_kN<S>(P3), table_mm<S>(D4), table_kN<S>(P4),
+                                 table_mm<S>(D5), table_kN<S>(P5), beyond_d5};
   pentalinear::validate(p);
   return p;
 }
@@ -83,22 +84,22 @@ namespace edem::paper {
 /// S-HD20 hold-down fastener (Table 2).
 template <class S = double>
 pentalinear::params<S> s_hd20(continuation beyond_d5 = continuation::hold) {
-  return edem::detail::paper_table2_row<S>(21.5, 41.4, 40.0, 12.0, 25.0, 5.19, 25.0, 40.0, 2.00, 16.0,
-                               beyond_d5);
+  return edem::detail::paper_table2_row<S>(21.5, 41.4, 40.0, 12.0, 25.0, 5.19, 25.0, 40.0, 2.00,
+                                           16.0, beyond_d5);
 }
 
 /// CPT corner fastener (Table 2).
 template <class S = double>
 pentalinear::params<S> cpt(continuation beyond_d5 = continuation::hold) {
-  return edem::detail::paper_table2_row<S>(8.16, 14.2, 10.00, 12.0, 25.0, 0.690, 10.0, 30.0, 2.00, 16.0,
-                               beyond_d5);
+  return edem::detail::paper_table2_row<S>(8.16, 14.2, 10.00, 12.0, 25.0, 0.690, 10.0, 30.0, 2.00,
+                                           16.0, beyond_d5);
 }
 
 /// C120 iron clamp (Table 2), used between columns and sill/beam in the wall test.
 template <class S = double>
 pentalinear::params<S> c120(continuation beyond_d5 = continuation::hold) {
-  return edem::detail::paper_table2_row<S>(3.20, 8.50, 6.00, 12.0, 25.0, 0.500, 13.0, 18.0, 2.00, 16.0,
-                               beyond_d5);
+  return edem::detail::paper_table2_row<S>(3.20, 8.50, 6.00, 12.0, 25.0, 0.500, 13.0, 18.0, 2.00,
+                                           16.0, beyond_d5);
 }
 
 /// The tension side of a Table 2 row alone (P1..P3, D1..D3) as trilinear params: for a

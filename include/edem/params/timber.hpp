@@ -46,12 +46,12 @@ inline constexpr strength_class c24{"C24", 11.0e9, 0.37e9, 2.5e6};
 
 /// A member end bearing on a member across its grain.
 struct end_bearing_spec {
-  double width = 0.10;   ///< m, b: the end section's side across the borne member
-  double length = 0.10;  ///< m, l: the end section's side along the borne member
-  double depth = 0.10;   ///< m, h: depth of the borne member (pressed through its depth)
-  double e90 = c24.e90_mean;    ///< Pa, modulus across the grain of the borne member
-  double fc90 = c24.fc90_k;     ///< Pa, compressive strength across its grain
-  double kc90 = 1.25;           ///< -, EN 1995-1-1 6.1.5: continuous support, solid softwood
+  double width = 0.10;        ///< m, b: the end section's side across the borne member
+  double length = 0.10;       ///< m, l: the end section's side along the borne member
+  double depth = 0.10;        ///< m, h: depth of the borne member (pressed through its depth)
+  double e90 = c24.e90_mean;  ///< Pa, modulus across the grain of the borne member
+  double fc90 = c24.fc90_k;   ///< Pa, compressive strength across its grain
+  double kc90 = 1.25;         ///< -, EN 1995-1-1 6.1.5: continuous support, solid softwood
   /// Number of sides (0, 1 or 2) on which the borne member continues past the end, each
   /// adding 30 mm to the effective length (a column at a sill's end: 1).
   int continuing_sides = 1;
@@ -73,9 +73,9 @@ inline bearing::params<double> end_bearing(const end_bearing_spec& s) {
   detail::require_positive("end bearing kc90 [-]", s.kc90);
   detail::require(s.continuing_sides >= 0 && s.continuing_sides <= 2,
                   "end bearing continuing sides", s.continuing_sides, "0, 1 or 2");
-  detail::require(detail::is_finite(s.post_yield_ratio) && s.post_yield_ratio >= 0 &&
-                      s.post_yield_ratio <= 1,
-                  "end bearing post-yield stiffness ratio", s.post_yield_ratio, "in [0, 1]");
+  detail::require(
+      detail::is_finite(s.post_yield_ratio) && s.post_yield_ratio >= 0 && s.post_yield_ratio <= 1,
+      "end bearing post-yield stiffness ratio", s.post_yield_ratio, "in [0, 1]");
   const double k = s.e90 * s.width * s.length / s.depth;
   const double f_y = s.kc90 * s.fc90 * s.width * effective_length(s);
   const double d_y = f_y / k;

@@ -24,13 +24,13 @@
 namespace edem::specimens {
 EDEM_PARALLEL_NAMESPACE_BEGIN  // holds models (detail/parallel.hpp)
 
-/// Order in which the lattice's springs are stored (a benchmark variable: it decides how
-/// scattered the kernel's reads of particle data are).
-enum class spring_order {
-  as_built,  ///< row by row, each particle's springs together (the builder's natural order)
-  sorted,    ///< each store sorted by its springs' lowest node index
-  shuffled,  ///< each store in a seeded random order (worst case for caches)
-};
+    /// Order in which the lattice's springs are stored (a benchmark variable: it decides how
+    /// scattered the kernel's reads of particle data are).
+    enum class spring_order {
+      as_built,  ///< row by row, each particle's springs together (the builder's natural order)
+      sorted,    ///< each store sorted by its springs' lowest node index
+      shuffled,  ///< each store in a seeded random order (worst case for caches)
+    };
 
 /// Fills an empty model with the lattice. The model must contain `Normal` (axial
 /// kinematics, a law with params {k}) and `Rotational` (angular kinematics, params {k});
@@ -74,10 +74,13 @@ std::size_t build_benchmark_lattice(Model& m, int n, std::uint32_t seed = 42,
       if (i > 0 && i + 1 < n) angles.push_back({id(i - 1, j), id(i, j), id(i + 1, j)});
       if (j > 0 && j + 1 < n) angles.push_back({id(i, j - 1), id(i, j), id(i, j + 1)});
     }
-  const auto lowest = [](const auto& nodes) { return *std::min_element(nodes.begin(), nodes.end()); };
+  const auto lowest = [](const auto& nodes) {
+    return *std::min_element(nodes.begin(), nodes.end());
+  };
   if (order == spring_order::sorted) {
-    std::stable_sort(bonds.begin(), bonds.end(),
-                     [&](const bond& a, const bond& b) { return lowest(a.nodes) < lowest(b.nodes); });
+    std::stable_sort(bonds.begin(), bonds.end(), [&](const bond& a, const bond& b) {
+      return lowest(a.nodes) < lowest(b.nodes);
+    });
     std::stable_sort(angles.begin(), angles.end(),
                      [&](const auto& a, const auto& b) { return lowest(a) < lowest(b); });
   } else if (order == spring_order::shuffled) {

@@ -35,9 +35,9 @@
 /// Converged when the mid-span deflection's spread over the last `window` (default two
 /// periods of the first mode) is below `tolerance` x its mean.
 
-#include "../detail/parallel.hpp"
 #include "../build/frame_member.hpp"
 #include "../damping/particle_viscous.hpp"
+#include "../detail/parallel.hpp"
 #include "../detail/require.hpp"
 #include "../integrators/central_difference.hpp"
 #include "../kinematics/angular.hpp"
@@ -57,24 +57,24 @@
 namespace edem::specimens {
 EDEM_PARALLEL_NAMESPACE_BEGIN  // holds models (detail/parallel.hpp)
 
-template <class S = double>
-struct four_point_bending_params {
-  S moe = S(7.5e9);        ///< Pa, modulus of elasticity
-  S width = S(0.1);        ///< m, section width b
-  S depth = S(0.1);        ///< m, section depth h
-  S span = S(1.8);         ///< m, l (18 h)
-  S shear_span = S(0.6);   ///< m, a: support to load point (l / 3)
-  S load = S(10e3);        ///< N, total load P (P/2 at each load point)
-  S density = S(450);      ///< kg/m^3 (mass only sets the dynamics, not the converged state)
-  S spacing = S(0.1);      ///< m, largest particle spacing (0.1 m: 18 segments)
-  S kb = S(0);             ///< m^3, Ks = kb MOE; 0: Ks = E I / L
-  S zeta = S(0.5);         ///< -, damping ratio of the first bending mode
-  S dt = S(0);             ///< s, time step; 0: dt_safety x the stable limit
-  S dt_safety = S(0.9);    ///< -, fraction of the (Gershgorin) stable time step
-  S ramp_time = S(0);      ///< s, load ramp; 0: step load
-  S tolerance = S(1e-7);   ///< -, relative spread of the deflection for convergence
-  S window = S(0);         ///< s, convergence window; 0: two first-mode periods
-  S max_time = S(5);       ///< s, simulated time limit
+    template <class S = double>
+    struct four_point_bending_params {
+  S moe = S(7.5e9);          ///< Pa, modulus of elasticity
+  S width = S(0.1);          ///< m, section width b
+  S depth = S(0.1);          ///< m, section depth h
+  S span = S(1.8);           ///< m, l (18 h)
+  S shear_span = S(0.6);     ///< m, a: support to load point (l / 3)
+  S load = S(10e3);          ///< N, total load P (P/2 at each load point)
+  S density = S(450);        ///< kg/m^3 (mass only sets the dynamics, not the converged state)
+  S spacing = S(0.1);        ///< m, largest particle spacing (0.1 m: 18 segments)
+  S kb = S(0);               ///< m^3, Ks = kb MOE; 0: Ks = E I / L
+  S zeta = S(0.5);           ///< -, damping ratio of the first bending mode
+  S dt = S(0);               ///< s, time step; 0: dt_safety x the stable limit
+  S dt_safety = S(0.9);      ///< -, fraction of the (Gershgorin) stable time step
+  S ramp_time = S(0);        ///< s, load ramp; 0: step load
+  S tolerance = S(1e-7);     ///< -, relative spread of the deflection for convergence
+  S window = S(0);           ///< s, convergence window; 0: two first-mode periods
+  S max_time = S(5);         ///< s, simulated time limit
   S record_interval = S(0);  ///< s, history sampling; 0: a fortieth of a first-mode period
 };
 
@@ -89,7 +89,8 @@ S four_point_deflection_eb(S P, S a, S l, S E, S I) {
 /// rotational springs Ks [N m/rad] (load points and mid-span at particles).
 template <class S>
 S four_point_deflection_chain(S P, S a, S l, S E, S I, S L, S Ks) {
-  return (E * I / (L * Ks)) * (four_point_deflection_eb(P, a, l, E, I) + L * L * P * a / (S(12) * E * I));
+  return (E * I / (L * Ks)) *
+         (four_point_deflection_eb(P, a, l, E, I) + L * L * P * a / (S(12) * E * I));
 }
 
 /// The kb [m^3] for which the uniform chain reproduces Euler-Bernoulli exactly.
@@ -106,18 +107,18 @@ struct four_point_bending_result {
   S rel_error{};          ///< -, (deflection - d_EB) / d_EB
   bool converged = false;
   std::uint64_t steps = 0;
-  S time{};               ///< s, simulated
-  S dt{};                 ///< s
-  S damping_h{};          ///< -, particle viscous h used
-  S omega1{};             ///< rad/s, first bending mode estimate
-  S kn{};                 ///< N/m, normal spring of a segment (the first)
-  S ks{};                 ///< N m/rad, rotational spring (the first)
-  S kb{};                 ///< m^3, Ks / MOE
-  S spacing{};            ///< m, largest segment length
-  bool uniform = false;   ///< all segments equal (the chain closed form applies)
+  S time{};              ///< s, simulated
+  S dt{};                ///< s
+  S damping_h{};         ///< -, particle viscous h used
+  S omega1{};            ///< rad/s, first bending mode estimate
+  S kn{};                ///< N/m, normal spring of a segment (the first)
+  S ks{};                ///< N m/rad, rotational spring (the first)
+  S kb{};                ///< m^3, Ks / MOE
+  S spacing{};           ///< m, largest segment length
+  bool uniform = false;  ///< all segments equal (the chain closed form applies)
   std::size_t segments = 0;
-  S inertia{};            ///< m^4
-  S area{};               ///< m^2
+  S inertia{};                        ///< m^4
+  S area{};                           ///< m^2
   std::vector<S> history_time;        ///< s
   std::vector<S> history_deflection;  ///< m
 };
@@ -144,8 +145,8 @@ class four_point_bending {
     require(p.dt_safety <= S(1), "four-point bending dt safety factor", p.dt_safety, "<= 1");
     require_positive("four-point bending tolerance", p.tolerance);
     require_positive("four-point bending max_time [s]", p.max_time);
-    require(detail::is_finite(p.ramp_time) && p.ramp_time >= S(0), "four-point bending ramp time [s]",
-            p.ramp_time, ">= 0");
+    require(detail::is_finite(p.ramp_time) && p.ramp_time >= S(0),
+            "four-point bending ramp time [s]", p.ramp_time, ">= 0");
 
     build::frame_member_spec<S> s;
     s.start = {S(0), S(0)};
@@ -208,8 +209,8 @@ class four_point_bending {
     const S dt = m_model.dt();
     const auto every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(rec / dt));
     const auto max_steps = static_cast<std::uint64_t>(p.max_time / dt) + 1;
-    const auto window_samples = std::max<std::size_t>(
-        2, static_cast<std::size_t>(window / (static_cast<S>(every) * dt)));
+    const auto window_samples =
+        std::max<std::size_t>(2, static_cast<std::size_t>(window / (static_cast<S>(every) * dt)));
 
     r.history_time.push_back(m_model.time());
     r.history_deflection.push_back(deflection());
@@ -336,7 +337,8 @@ kb_calibration<S> calibrate_kb(four_point_bending_params<S> p, const std::vector
   c.slope = sxy / sxx;
   const S I = p.width * p.depth * p.depth * p.depth / S(12);
   // P / d_EB = slope kb E  =>  kb = 48 I / (a (3 l^2 - 4 a^2) slope)
-  c.kb = S(48) * I / (p.shear_span * (S(3) * p.span * p.span - S(4) * p.shear_span * p.shear_span) * c.slope);
+  c.kb = S(48) * I /
+         (p.shear_span * (S(3) * p.span * p.span - S(4) * p.shear_span * p.shear_span) * c.slope);
   return c;
 }
 

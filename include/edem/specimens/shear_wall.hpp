@@ -78,13 +78,13 @@
 /// Every fracture: order, step, time, A's displacement, the load, kind (nail or joint), id
 /// (index into `nails()` / `joints()`), member, position.
 
-#include "../detail/parallel.hpp"
 #include "../analysis/characteristic_values.hpp"
 #include "../analysis/envelope.hpp"
 #include "../build/frame_member.hpp"
 #include "../build/nailing.hpp"
 #include "../build/panel.hpp"
 #include "../damping/particle_viscous.hpp"
+#include "../detail/parallel.hpp"
 #include "../detail/require.hpp"
 #include "../integrators/central_difference.hpp"
 #include "../kinematics/angular.hpp"
@@ -116,11 +116,11 @@
 namespace edem::specimens {
 EDEM_PARALLEL_NAMESPACE_BEGIN  // holds models (detail/parallel.hpp)
 
-/// How the column ends bear on the sill and under the beam (see the file comment).
-enum class wall_bearing {
-  embedment,  ///< from the timber across the grain (params/timber.hpp): the default
-  table2,     ///< Table 2's compression side, the paper's embedment curve
-};
+    /// How the column ends bear on the sill and under the beam (see the file comment).
+    enum class wall_bearing {
+      embedment,  ///< from the timber across the grain (params/timber.hpp): the default
+      table2,     ///< Table 2's compression side, the paper's embedment curve
+    };
 
 /// How the uplift of the loaded column's top is held (see the file comment).
 enum class wall_tie_rod {
@@ -156,9 +156,9 @@ struct shear_wall_params {
   /// points (147.06 mm on the columns, 150 mm on sill and beam), no extra ones.
   double member_spacing = 0.150;
   // ----- panel
-  double panel_thickness = 0.0089;  ///< m, 8.9 mm plywood (the paper's panel-shear test)
+  double panel_thickness = 0.0089;     ///< m, 8.9 mm plywood (the paper's panel-shear test)
   double panel_shear_modulus = 0.5e9;  ///< Pa, G (the paper: 0.5 GPa)
-  double panel_density = 550;   ///< kg/m^3, typical structural plywood (assumption; dynamics only)
+  double panel_density = 550;  ///< kg/m^3, typical structural plywood (assumption; dynamics only)
   /// m, largest lattice cell side. The grid also passes through every nail's x and y, so
   /// with nails every 150 mm the cells are at most 150 x 147 mm whatever this is.
   double cell = 0.150;
@@ -198,21 +198,22 @@ struct shear_wall_params {
   /// the left column (the corner's other particle; the load then bends the column top into
   /// its nails: docs/shear_wall.md gives the sensitivity).
   bool load_at_column_top = false;
-  double rod_stiffness = 1.0e8;  ///< N/m, loading rod: stiff against the wall (~1e6 N/m), assumption
-  double rod_length = 1.0;       ///< m, loading point to A (rest length; immaterial quasi-statically)
-  double rod_point_mass = 1.0;   ///< kg, mass of the loading point (prescribed: immaterial)
-  double rate = 0.010;           ///< m/s, drive speed (the paper: 200 mm in 2e6 steps of 1e-5 s)
+  double rod_stiffness =
+      1.0e8;                ///< N/m, loading rod: stiff against the wall (~1e6 N/m), assumption
+  double rod_length = 1.0;  ///< m, loading point to A (rest length; immaterial quasi-statically)
+  double rod_point_mass = 1.0;      ///< kg, mass of the loading point (prescribed: immaterial)
+  double rate = 0.010;              ///< m/s, drive speed (the paper: 200 mm in 2e6 steps of 1e-5 s)
   double max_displacement = 0.200;  ///< m, drive of the loading point (the paper: 200 mm)
   // ----- integration
-  double dt = 1e-5;        ///< s (the paper); 0.9 stable_dt() is used if that is smaller
-  double damping_h = 0.01; ///< -, particle viscous damping factor (see the file comment)
+  double dt = 1e-5;               ///< s (the paper); 0.9 stable_dt() is used if that is smaller
+  double damping_h = 0.01;        ///< -, particle viscous damping factor (see the file comment)
   double record_interval = 1e-4;  ///< m of drive between curve samples (0.1 mm)
   // ----- cyclic and dynamic runs (the defaults keep the monotonic test above)
   /// m, displacement history of the loading point as a function of time [s] (e.g.
   /// loading::cyclic_history::function()); empty: the monotonic drive rate * t. With a history
   /// the run lasts `duration` s and a curve sample is taken every record_interval / rate s.
   std::function<double(double)> drive;
-  double duration = 0;          ///< s, run length with a drive history or without the rod
+  double duration = 0;  ///< s, run length with a drive history or without the rod
   /// false: no loading rod and no loading point (ground-motion runs); load and drive read 0,
   /// the run lasts `duration` s, a sample every record_interval / rate s.
   bool loading_rod = true;
@@ -225,23 +226,23 @@ struct shear_wall_params {
 /// One curve sample.
 struct shear_wall_sample {
   std::uint64_t step = 0;
-  double time = 0;          ///< s
-  double displacement = 0;  ///< m, x displacement of node A
-  double angle = 0;         ///< rad, apparent shear angle gamma = displacement / height
-  double load = 0;          ///< N, loading rod tension
-  double drive = 0;         ///< m, loading point displacement
-  double drag = 0;          ///< N, sum of particle damping forces C_i v_x,i (free particles)
-  double left_foot_v = 0;   ///< m, vertical displacement of the left column's foot (up > 0)
-  double right_foot_v = 0;  ///< m, vertical displacement of the right column's foot
-  double rocking = 0;       ///< rad, theta = (left_foot_v - right_foot_v) / width
-  double actual_angle = 0;  ///< rad, actual shear deformation angle gamma0 = angle - rocking
-  double tie_rod_left = 0;  ///< N, tension of the tie-rod on A (rod model; 0 for the roller)
-  double tie_rod_right = 0; ///< N, tension of the tie-rod on the right column's top
+  double time = 0;           ///< s
+  double displacement = 0;   ///< m, x displacement of node A
+  double angle = 0;          ///< rad, apparent shear angle gamma = displacement / height
+  double load = 0;           ///< N, loading rod tension
+  double drive = 0;          ///< m, loading point displacement
+  double drag = 0;           ///< N, sum of particle damping forces C_i v_x,i (free particles)
+  double left_foot_v = 0;    ///< m, vertical displacement of the left column's foot (up > 0)
+  double right_foot_v = 0;   ///< m, vertical displacement of the right column's foot
+  double rocking = 0;        ///< rad, theta = (left_foot_v - right_foot_v) / width
+  double actual_angle = 0;   ///< rad, actual shear deformation angle gamma0 = angle - rocking
+  double tie_rod_left = 0;   ///< N, tension of the tie-rod on A (rod model; 0 for the roller)
+  double tie_rod_right = 0;  ///< N, tension of the tie-rod on the right column's top
 };
 
 /// One failure (a nail spring or a frame joint removed).
 struct shear_wall_failure {
-  int order = 0;            ///< 1, 2, ...
+  int order = 0;  ///< 1, 2, ...
   std::uint64_t step = 0;
   double time = 0;          ///< s
   double displacement = 0;  ///< m, A's displacement at that step
@@ -301,9 +302,9 @@ class basic_shear_wall {
   using joint_shear = spring<shear_component, linear>;
   using bearing_spring = spring<axial_component, bearing>;
   using tie_rod_spring = spring<axial, tension_only<linear>>;
-  using model_type = edem::model<S, 2, particle_viscous, central_difference, normal, rotational,
-                                 nail_spring, joint_axial, joint_shear, bearing_spring,
-                                 tie_rod_spring>;
+  using model_type =
+      edem::model<S, 2, particle_viscous, central_difference, normal, rotational, nail_spring,
+                  joint_axial, joint_shear, bearing_spring, tie_rod_spring>;
   using joints_type = edem::frame_joints<model_type, joint_axial, joint_shear>;
   using v2 = vec<S, 2>;
 
@@ -410,9 +411,10 @@ class basic_shear_wall {
   /// Drives the wall for `steps` steps (all remaining ones by default), calling
   /// on_sample every steps_per_sample() steps (and at the start) and on_failure at every
   /// nail or joint removal, in order. Returns the number of steps taken.
-  std::uint64_t run(const std::function<void(const basic_shear_wall&, const shear_wall_sample&)>& on_sample,
-                    const std::function<void(const basic_shear_wall&, const shear_wall_failure&)>& on_failure,
-                    std::uint64_t steps = std::numeric_limits<std::uint64_t>::max()) {
+  std::uint64_t run(
+      const std::function<void(const basic_shear_wall&, const shear_wall_sample&)>& on_sample,
+      const std::function<void(const basic_shear_wall&, const shear_wall_failure&)>& on_failure,
+      std::uint64_t steps = std::numeric_limits<std::uint64_t>::max()) {
     recorder rec{this, &on_failure};
     const std::uint64_t total = total_steps();
     const std::uint64_t every = steps_per_sample();
@@ -529,8 +531,8 @@ class basic_shear_wall {
     ps.through = m_nail_points;
     m_panel = build::add_panel<normal>(m_model, ps);
 
-    m_nails = build::add_nails<nail_spring>(m_model, m_nail_points, m_nail, m_panel, m_sill,
-                                            m_beam, m_left, m_right);
+    m_nails = build::add_nails<nail_spring>(m_model, m_nail_points, m_nail, m_panel, m_sill, m_beam,
+                                            m_left, m_right);
     m_nail_of_spring.assign(m_model.template springs<nail_spring>().size(), 0);
     for (std::size_t k = 0; k < m_nails.size(); ++k) m_nail_of_spring[m_nails[k].spring] = k;
 
@@ -548,8 +550,8 @@ class basic_shear_wall {
       b.post_yield_ratio = p.bearing_post_yield_ratio;
       m_bearing = edem::timber::end_bearing(b);
     } else {
-      m_bearing = edem::paper::compression_side(edem::paper::c120<S>(
-          p.embedment_extend ? continuation::extend : continuation::hold));
+      m_bearing = edem::paper::compression_side(
+          edem::paper::c120<S>(p.embedment_extend ? continuation::extend : continuation::hold));
     }
     auto joint = [&](const build::frame_member<S>& frame, const v2& at, index_t column_node,
                      const v2& axis, const char* name) {
@@ -661,7 +663,7 @@ struct shear_wall_result {
   double dt = 0;         ///< s
   double stable_dt = 0;  ///< s
   bool dt_reduced = false;
-  double max_drag = 0;   ///< N, largest |drag| over the samples
+  double max_drag = 0;  ///< N, largest |drag| over the samples
   std::size_t particles = 0;
   std::size_t nails = 0;
 };
@@ -694,8 +696,10 @@ inline characteristic_values evaluate(const shear_wall_result& r, const shear_wa
 template <class NailLaw = trilinear>
 shear_wall_result run_shear_wall(
     const shear_wall_params& p, const typename NailLaw::template params<double>& nail,
-    const std::function<void(const basic_shear_wall<NailLaw>&, const shear_wall_sample&)>& on_sample = {},
-    const std::function<void(const basic_shear_wall<NailLaw>&, const shear_wall_failure&)>& on_failure = {}) {
+    const std::function<void(const basic_shear_wall<NailLaw>&, const shear_wall_sample&)>&
+        on_sample = {},
+    const std::function<void(const basic_shear_wall<NailLaw>&, const shear_wall_failure&)>&
+        on_failure = {}) {
   basic_shear_wall<NailLaw> wall(p, nail);
   shear_wall_result r;
   r.dt = wall.dt();

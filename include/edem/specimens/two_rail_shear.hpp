@@ -39,9 +39,9 @@
 /// the input G. Compare with the lattice relation kg = t (a^2 + b^2) / (2 a b) (= t for
 /// square cells).
 
-#include "../detail/parallel.hpp"
 #include "../build/panel.hpp"
 #include "../damping/particle_viscous.hpp"
+#include "../detail/parallel.hpp"
 #include "../detail/require.hpp"
 #include "../integrators/central_difference.hpp"
 #include "../kinematics/axial.hpp"
@@ -62,8 +62,8 @@
 namespace edem::specimens {
 EDEM_PARALLEL_NAMESPACE_BEGIN  // holds models (detail/parallel.hpp)
 
-template <class S = double>
-struct two_rail_shear_params {
+    template <class S = double>
+    struct two_rail_shear_params {
   S shear_modulus = S(0.5e9);  ///< Pa, G of the panel (the input to recover)
   S thickness = S(0.0089);     ///< m, 8.9 mm plywood
   S length = S(0.6);           ///< m, shear zone along the rails
@@ -86,32 +86,32 @@ struct two_rail_shear_params {
 
 template <class S = double>
 struct two_rail_shear_result {
-  S g_sim{};          ///< Pa, tau_mid / gamma_mid
-  S g_nominal{};      ///< Pa, (F / (length t)) / gamma_mid: the test's nominal reading
-  S g_rail{};         ///< Pa, (F / (length t)) / (u / gap): from the rails alone
-  S rel_error{};      ///< -, (g_sim - G) / G
-  S gamma_mid{};      ///< -, shear strain in the middle region
-  S tau_mid{};        ///< Pa, shear stress in the middle region
-  S tau_nominal{};    ///< Pa, F / (length t)
-  S rail_force{};     ///< N, force on the moving rail (along it)
+  S g_sim{};              ///< Pa, tau_mid / gamma_mid
+  S g_nominal{};          ///< Pa, (F / (length t)) / gamma_mid: the test's nominal reading
+  S g_rail{};             ///< Pa, (F / (length t)) / (u / gap): from the rails alone
+  S rel_error{};          ///< -, (g_sim - G) / G
+  S gamma_mid{};          ///< -, shear strain in the middle region
+  S tau_mid{};            ///< Pa, shear stress in the middle region
+  S tau_nominal{};        ///< Pa, F / (length t)
+  S rail_force{};         ///< N, force on the moving rail (along it)
   S rail_displacement{};  ///< m
-  S kd{};             ///< N/m, diagonal spring (first cell)
-  S kx{};             ///< N/m, interior horizontal edge spring (first cell)
-  S kg{};             ///< m, kd / G
-  S kg_lattice{};     ///< m, t (a^2 + b^2) / (2 a b) of the first cell
-  S cell_x{}, cell_y{};  ///< m, cell sides
+  S kd{};                 ///< N/m, diagonal spring (first cell)
+  S kx{};                 ///< N/m, interior horizontal edge spring (first cell)
+  S kg{};                 ///< m, kd / G
+  S kg_lattice{};         ///< m, t (a^2 + b^2) / (2 a b) of the first cell
+  S cell_x{}, cell_y{};   ///< m, cell sides
   int nx = 0, ny = 0;
   bool converged = false;
   std::uint64_t steps = 0;
-  S time{};           ///< s
-  S dt{};             ///< s
-  S damping_h{};      ///< -
-  S omega1{};         ///< rad/s
-  std::vector<S> history_time;      ///< s
-  std::vector<S> history_u;         ///< m, rail displacement
-  std::vector<S> history_force;     ///< N, rail force
-  std::vector<S> history_gamma;     ///< -, gamma_mid
-  std::vector<S> history_tau;       ///< Pa, tau_mid
+  S time{};                      ///< s
+  S dt{};                        ///< s
+  S damping_h{};                 ///< -
+  S omega1{};                    ///< rad/s
+  std::vector<S> history_time;   ///< s
+  std::vector<S> history_u;      ///< m, rail displacement
+  std::vector<S> history_force;  ///< N, rail force
+  std::vector<S> history_gamma;  ///< -, gamma_mid
+  std::vector<S> history_tau;    ///< Pa, tau_mid
 };
 
 template <class S = double>
@@ -120,7 +120,8 @@ class two_rail_shear {
   using normal = spring<axial, linear>;
   using model_type = edem::model<S, 2, particle_viscous, central_difference, normal>;
 
-  explicit two_rail_shear(const two_rail_shear_params<S>& p) : m_params(p), m_model(S(1e-12), {S(1)}) {
+  explicit two_rail_shear(const two_rail_shear_params<S>& p)
+      : m_params(p), m_model(S(1e-12), {S(1)}) {
     using detail::require;
     using detail::require_positive;
     require_positive("two-rail shear length [m]", p.length);
@@ -164,7 +165,9 @@ class two_rail_shear {
     const S tol = S(1e-9) * (p.length + p.gap);
     using std::abs;
     for (int i = 0; i < nx; ++i) {
-      const S xm = (m_panel.xs[static_cast<std::size_t>(i)] + m_panel.xs[static_cast<std::size_t>(i) + 1]) / S(2);
+      const S xm =
+          (m_panel.xs[static_cast<std::size_t>(i)] + m_panel.xs[static_cast<std::size_t>(i) + 1]) /
+          S(2);
       if (abs(xm - xc) <= half_x + tol) m_cut_cells.push_back(i);
     }
     for (int j = 0; j <= ny; ++j) {
@@ -230,13 +233,16 @@ class two_rail_shear {
       const int j = m_rows[r];
       S force = S(0), len = S(0);
       for (const int i : m_cut_cells) {
-        const auto& d = m_panel.cell_diagonals[static_cast<std::size_t>(j) * static_cast<std::size_t>(m_panel.nx()) +
+        const auto& d = m_panel.cell_diagonals[static_cast<std::size_t>(j) *
+                                                   static_cast<std::size_t>(m_panel.nx()) +
                                                static_cast<std::size_t>(i)];
         for (const std::size_t s : d) {
-          const vec<S, 2> dx = pt.position(st.nodes[s][1]) - pt.position(st.nodes[s][0]);  // lower -> upper
+          const vec<S, 2> dx =
+              pt.position(st.nodes[s][1]) - pt.position(st.nodes[s][0]);  // lower -> upper
           force += st.force[s] * dx[0] / dx.norm();
         }
-        len += m_panel.xs[static_cast<std::size_t>(i) + 1] - m_panel.xs[static_cast<std::size_t>(i)];
+        len +=
+            m_panel.xs[static_cast<std::size_t>(i) + 1] - m_panel.xs[static_cast<std::size_t>(i)];
       }
       sum += force / (len * m_params.thickness);
       ++cuts;
@@ -247,7 +253,8 @@ class two_rail_shear {
   /// Force on the moving rail along it [N] (the reaction of its prescribed particles).
   [[nodiscard]] S rail_force() const {
     S f = S(0);
-    for (int i = 0; i <= m_panel.nx(); ++i) f -= m_model.particles().force(m_panel.node(i, m_panel.ny()))[0];
+    for (int i = 0; i <= m_panel.nx(); ++i)
+      f -= m_model.particles().force(m_panel.node(i, m_panel.ny()))[0];
     return f;
   }
 
@@ -282,7 +289,8 @@ class two_rail_shear {
     while (m_model.step_count() < max_steps) {
       for (std::uint64_t k = 0; k < every; ++k) m_model.step();
       record();
-      if (m_model.time() <= p.ramp_time + window || r.history_time.size() < window_samples) continue;
+      if (m_model.time() <= p.ramp_time + window || r.history_time.size() < window_samples)
+        continue;
       if (settled(r.history_gamma) && settled(r.history_tau)) {
         r.converged = true;
         break;

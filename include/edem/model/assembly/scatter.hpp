@@ -84,8 +84,7 @@ struct scatter_assembly {
           auto& breaks = st.thread_broken[part];
           for (const auto& r : st.part_shared[part])
             st.template compute_into<WithDashpot, std::decay_t<decltype(st)>::full_slot>(
-                particles, r.begin, r.end, st.shared_out.data() + r.shared * st.full_slot,
-                breaks);
+                particles, r.begin, r.end, st.shared_out.data() + r.shared * st.full_slot, breaks);
         });
       if (parts > 1) {
         EDEM_OMP(omp barrier)
@@ -104,8 +103,8 @@ struct scatter_assembly {
             if (r.shared == st.exclusive)
               st.template accumulate<WithDashpot>(particles, r.begin, r.end, breaks, all);
             else
-              st.scatter(particles, r.begin, r.end,
-                         st.shared_out.data() + r.shared * st.full_slot, mine);
+              st.scatter(particles, r.begin, r.end, st.shared_out.data() + r.shared * st.full_slot,
+                         mine);
           }
         });
         for (std::size_t b = pb; b < pe; b += block_size)
