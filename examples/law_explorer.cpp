@@ -76,23 +76,18 @@ int run(int argc, char** argv) {
              {"cn50", "cn50-elastic", "cn50-pinching", "c120", "c120-elastic", "c120-pinching",
               "bearing"})
       .option("path", kind, "deformation history", {"cyclic", "monotonic"})
-      .option("max-mm", max_mm, "largest deformation of the path [mm]")
-      .option("step-mm", step_mm, "deformation between samples [mm]")
-      .option("cycles", cycles, "cycles at each amplitude of the cyclic path");
+      .option("max-mm", max_mm, "largest deformation of the path [mm]",
+              edem_examples::cli::within(-1000, 1000))
+      .option("step-mm", step_mm, "deformation between samples [mm]",
+              edem_examples::cli::within(1e-4, 100))
+      .option("cycles", cycles, "cycles at each amplitude of the cyclic path",
+              edem_examples::cli::within(1, 100));
   if (!cli.parse(argc, argv)) return 0;
-  if (!(max_mm != 0.0 && std::abs(max_mm) <= 1000.0))
-    throw std::invalid_argument("option '--max-mm': " + std::to_string(max_mm) +
-                                ": expected a non-zero value within +-1000 mm");
-  if (!(step_mm > 0.0 && step_mm <= std::abs(max_mm)))
-    throw std::invalid_argument("option '--step-mm': " + std::to_string(step_mm) +
-                                ": expected > 0 and at most |--max-mm| mm");
-  if (!(cycles >= 1 && cycles <= 100))
-    throw std::invalid_argument("option '--cycles': " + std::to_string(cycles) +
-                                ": expected 1 to 100");
-  if (std::abs(max_mm) / step_mm * 2.0 * 5.0 * cycles > 5e7)
-    throw std::invalid_argument(
-        "options '--max-mm' / '--step-mm': more than 5e7 samples; "
-        "take a larger step");
+  if (max_mm == 0.0)
+    throw std::invalid_argument("--max-mm: 0: expected a non-zero deformation [mm]");
+  if (step_mm > std::abs(max_mm))
+    throw std::invalid_argument("--step-mm: " + edem_examples::cli::show(step_mm) +
+                                " is larger than |--max-mm|: expected a step within the path [mm]");
 
   const auto d = make_path(kind, max_mm * 1e-3, step_mm * 1e-3, cycles);
   const auto r = drive(law, d);
