@@ -54,8 +54,13 @@ struct spring_store {
   std::vector<params_type> params;        ///< law constants
   std::vector<state_type> state;          ///< law history
   std::vector<std::uint8_t> broken;       ///< 1 once the law has reported fracture
-  std::vector<S> force;                   ///< last generalised force (N or N m), 0 if broken
-  std::vector<S> dashpot;                 ///< N s/m (or N m s/rad): spring dashpot coefficient
+  /// Generalised force (N or N m) of the last step's force phase: the law's force plus the
+  /// spring dashpot's, at the positions the forces were computed from, i.e. at the time the
+  /// step started (t_n, model::time() before the step) with central difference, at its end
+  /// (t_n+1) with an integrator whose forces_at_end is true (velocity Verlet). In the step a
+  /// spring breaks it keeps the value of the step before; 0 from then on.
+  std::vector<S> force;
+  std::vector<S> dashpot;  ///< N s/m (or N m s/rad): spring dashpot coefficient
   /// A spring that broke in the current step, with its deformation when it broke.
   struct break_record {
     std::size_t spring;
