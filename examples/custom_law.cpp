@@ -15,9 +15,10 @@
 // D2 = 15 mm; then down to P3 = 1.25 kN at D3 = 25 mm, as the trilinear default. The knee is
 // smooth instead of sharp: at D1 the curve carries 490 N, not 750.
 //
-// What the program does: checks the law against the formula, drives it in a two-particle
-// model (one nail) and compares the spring force with the formula at every step and the step
-// it breaks at, then builds the paper's shear wall with this nail law and prints its
+// What the program does: checks the law against the formula, runs the library's conformance
+// checks on it (edem/testing/conformance.hpp, what a user's own test calls), drives it in a
+// two-particle model (one nail) and compares the spring force with the formula at every step and
+// the step it breaks at, then builds the paper's shear wall with this nail law and prints its
 // characteristic values. Options: --max-disp-mm (the wall's drive, default 200), --out DIR
 // (the wall's curve.csv).
 #include <edem_examples/example_main.hpp>
@@ -31,9 +32,11 @@
 #include <edem/laws/linear.hpp>
 #include <edem/model/model.hpp>
 #include <edem/specimens/shear_wall.hpp>
+#include <edem/testing/conformance.hpp>
 #include <edem_examples/cli.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -176,6 +179,31 @@ int run(int argc, char** argv) {
   std::printf("law against its formula, 0..25 mm every 0.01 mm: largest relative difference %.2g\n",
               worst);
   if (worst > 1e-12) throw std::runtime_error("the law does not match its formula");
+
+  // 1b. the library's conformance checks (edem/testing/conformance.hpp), as a user's own
+  // test of the law would call them: zero at rest, force = dE/dd inside both branches, the
+  // formula along a path through the fracture, fracture between 24.9 and 25.1 mm, and the
+  // law inside a nail spring (zero net force, force = -dE/dx, rigid-motion invariance)
+  {
+    namespace et = edem::testing;
+    et::report r = et::law_zero_at_rest<foschi_nail>(law);
+    r += et::law_force_is_energy_gradient<foschi_nail>(law, {0.1e-3, 3e-3, 12e-3, 18e-3, -7e-3},
+                                                       1e-7, 1e-6);
+    r += et::law_follows<foschi_nail>(
+        law, edem::monotonic_path<double>(30e-3, 0.05e-3),
+        [](double d) { return formula_N(d * 1e3); }, 1e-12, 1e-9);
+    r += et::law_breaks_between<foschi_nail>(law, 24.9e-3, 25.1e-3, 0.05e-3);
+    using V = edem::vec<double, 2>;
+    const std::array<V, 2> rest{V(0.2, 0.3), V(0.2, 0.3)}, x{V(0.2, 0.3), V(0.205, 0.296)};
+    const auto ref = edem::slip::reference_from<double, 2>(rest);
+    r += et::spring_net_force_and_moment<edem::slip, foschi_nail, double, 2>(ref, law, x);
+    r += et::spring_force_is_energy_gradient<edem::slip, foschi_nail, double, 2>(ref, law, x, 1e-8,
+                                                                                 1e-5);
+    r += et::spring_rigid_motion_invariance<edem::slip, foschi_nail, double, 2>(rest, law, x,
+                                                                                V(1.0, -2.0), 0.9);
+    if (!r.ok()) throw std::runtime_error("conformance checks failed:\n" + r.text());
+    std::printf("edem::testing conformance checks of the law: all passed\n");
+  }
 
   // 2. one nail between a fixed particle and one driven at 10 mm/s
   using nail = edem::spring<edem::slip, foschi_nail>;
