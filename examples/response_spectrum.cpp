@@ -17,6 +17,7 @@
 //   record.csv     time_s, accel_m_per_s2 (the record as used, after scaling)
 //   summary.json   record, sampling, PGA, damping, peak of the spectrum
 #include <edem_examples/example_main.hpp>
+#include <edem_examples/record_options.hpp>
 
 #include <edem/analysis/response_spectrum.hpp>
 #include <edem/io/atomic_file.hpp>
@@ -109,17 +110,7 @@ int run(int argc, char** argv) {
     format = edem_examples::parse_word("--format", format_text, eio::parse_record_format);
   if (cli.given("units"))
     unit = edem_examples::parse_word("--units", unit_text, ld::parse_accel_unit);
-  if (cli.given("component")) {
-    const std::string& value = component_text;
-    if (value == "ns" || value == "NS")
-      component = eio::jma_component::ns;
-    else if (value == "ew" || value == "EW")
-      component = eio::jma_component::ew;
-    else if (value == "ud" || value == "UD")
-      component = eio::jma_component::ud;
-    else
-      throw std::invalid_argument("--component: '" + value + "' is not one of ns|ew|ud");
-  }
+  if (cli.given("component")) component = edem_examples::parse_jma_component(component_text);
   if (cli.given("periods")) periods = parse_list(periods_text);
   if (cli.given("pga-g")) pga_g = pga_value;
   if (periods.empty()) {

@@ -65,6 +65,7 @@
 // the checkpoint and continued, so a run killed at any point and resumed gives the same files
 // as an unbroken run (ctest demo.resume.wall_earthquake checks it).
 #include <edem_examples/example_main.hpp>
+#include <edem_examples/record_options.hpp>
 #include <edem_examples/wall_run.hpp>
 
 #include <edem/io/atomic_file.hpp>
@@ -104,7 +105,6 @@ struct record_options {
   std::optional<ld::accel_unit> unit;
   eio::jma_component component = eio::jma_component::ns;
   std::string format_text, unit_text, component_text = "ns";  // as given (run settings)
-  bool component_given = false;
 };
 
 /// Everything of the run that is not in the model: restored on --resume. (The record's
@@ -186,18 +186,7 @@ int run(int argc, char** argv) {
     ro.format = edem_examples::parse_word("--format", ro.format_text, eio::parse_record_format);
   if (cli.given("units"))
     ro.unit = edem_examples::parse_word("--units", ro.unit_text, ld::parse_accel_unit);
-  if (cli.given("component")) {
-    const std::string& v = ro.component_text;
-    ro.component_given = true;
-    if (v == "ns" || v == "NS")
-      ro.component = eio::jma_component::ns;
-    else if (v == "ew" || v == "EW")
-      ro.component = eio::jma_component::ew;
-    else if (v == "ud" || v == "UD")
-      ro.component = eio::jma_component::ud;
-    else
-      throw std::invalid_argument("--component: '" + v + "' is not one of ns|ew|ud");
-  }
+  if (cli.given("component")) ro.component = edem_examples::parse_jma_component(ro.component_text);
 
   ld::ground_motion g;
   if (ro.record) {
@@ -207,7 +196,7 @@ int run(int argc, char** argv) {
       return eio::read_ground_motion(*ro.record, *ro.format, ro.unit, ro.component);
     });
   } else {
-    if (ro.format || ro.unit || ro.component_given)
+    if (ro.format || ro.unit || cli.given("component"))
       throw std::invalid_argument(
           "--format, --units and --component describe a RECORD file, and no RECORD was given "
           "(the synthetic record is used without one)");

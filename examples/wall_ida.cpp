@@ -66,6 +66,7 @@
 // Exit status 0; 2 bad input (an option, --records or one of its files refused before anything is
 // written); 4 if a case failed (the others' results are kept and written); 1 other errors.
 #include <edem_examples/example_main.hpp>
+#include <edem_examples/record_options.hpp>
 
 #include <edem/analysis/fragility.hpp>
 #include <edem/analysis/hunt_fill.hpp>
@@ -392,14 +393,7 @@ bool parse(int argc, char** argv, options& o) {
     o.format = edem_examples::parse_word("--format", format, eio::parse_record_format);
   if (cli.given("units"))
     o.unit = edem_examples::parse_word("--units", units, ld::parse_accel_unit);
-  if (component == "ns" || component == "NS")
-    o.component = eio::jma_component::ns;
-  else if (component == "ew" || component == "EW")
-    o.component = eio::jma_component::ew;
-  else if (component == "ud" || component == "UD")
-    o.component = eio::jma_component::ud;
-  else
-    throw std::invalid_argument("--component: '" + component + "' is not one of ns|ew|ud");
+  o.component = edem_examples::parse_jma_component(component);
   o.hunt = scales == "hunt";
   if (cli.given("pga-grid")) o.pga_grid = parse_list("--pga-grid", pga_grid);
   if (cli.given("case-range")) {
