@@ -31,7 +31,7 @@ using specimen_model =
 
 constexpr double dt = 1.0 / 1024.0;  // s
 
-struct record {
+struct spring_record {
   std::vector<double> d;  // m, deformation the forces of step k were evaluated at
   std::vector<double> P;  // N, spring force after step k
   edem::fracture_recorder<double> fractures;
@@ -41,8 +41,8 @@ struct record {
 /// Runs a two-node specimen. `axis` 0: nodes coincident, node 1 driven along x (slip);
 /// axis 1: node 1 at (0, L0), driven along y (axial). `path[k]` is the displacement in step k.
 template <class Spring>
-record run_specimen(const typename Spring::law::template params<double>& p, double L0,
-                    const std::vector<double>& path) {
+spring_record run_specimen(const typename Spring::law::template params<double>& p, double L0,
+                           const std::vector<double>& path) {
   specimen_model m(dt);
   const int axis = L0 > 0 ? 1 : 0;
   m.add_particle({0, 0}, 1.0);
@@ -54,7 +54,7 @@ record run_specimen(const typename Spring::law::template params<double>& p, doub
     const auto k = static_cast<std::size_t>(std::llround(t / dt));
     return path[std::min(k, path.size() - 1)];
   });
-  record r;
+  spring_record r;
   for (std::size_t k = 0; k < path.size(); ++k) {
     m.step(r.fractures);
     r.d.push_back(L0 > 0 ? (L0 + path[k]) - L0 : std::abs(path[k]));

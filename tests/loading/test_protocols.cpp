@@ -2,8 +2,8 @@
 // Loading protocols (loading/protocol.hpp) and the first-cycle envelope per side
 // (analysis/cyclic_envelope.hpp). References: the tables as written in the standards
 // (typed in here independently of the header's loops), hand-computed triangular waveforms,
-// and, for the envelope, a record built from known monotonic curves (the envelope must give
-// back exactly those samples, and their characteristic values).
+// and, for the envelope, a protocol_record built from known monotonic curves (the envelope must
+// give back exactly those samples, and their characteristic values).
 #include <edem/analysis/cyclic_envelope.hpp>
 #include <edem/loading/protocol.hpp>
 
@@ -143,7 +143,7 @@ namespace {
 double f_pos(double d) { return 10e3 * std::tanh(d / 0.01) - 30e3 * std::max(0.0, d - 0.06); }
 double g_neg(double d) { return 8e3 * std::tanh(d / 0.015); }
 
-struct record {
+struct protocol_record {
   std::vector<double> t, d, P;
   void add(double dd, double pp) {
     t.push_back(static_cast<double>(t.size()));
@@ -154,8 +154,8 @@ struct record {
 
 // Three cycles per amplitude; first cycle: reload linearly to the previous peak, then along
 // the backbone (on the grid h); the repeats reach the amplitude with 80 % of the load.
-record synthetic_cyclic(double h, const std::vector<int>& amp_steps) {
-  record r;
+protocol_record synthetic_cyclic(double h, const std::vector<int>& amp_steps) {
+  protocol_record r;
   r.add(0, 0);
   int reached = 0;
   for (const int a : amp_steps) {

@@ -51,6 +51,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 namespace {
@@ -64,7 +65,7 @@ using edem::index_t;
 
 constexpr double E = 7.5e9, b = 0.1, hgt = 0.1, span = 1.0, rho = 450.0;  // Pa, m, m, m, kg/m^3
 constexpr double A = b * hgt, I = b * hgt * hgt * hgt / 12.0;
-constexpr double pi = 3.14159265358979323846;
+
 constexpr double residual_rel = 1e-8;  // max |F| / P at convergence, see (a) above
 constexpr double discrete_tol = 1e-4;  // relative, vs the exact discrete deflection
 
@@ -119,7 +120,8 @@ relaxation simply_supported(int n, double P) {
   m.fix(0);     // pin
   m.fix(n, 1);  // roller
   m.add_load(n / 2, {0.0, -P});
-  const double omega_1 = (pi / span) * (pi / span) * std::sqrt(E * I / (rho * A));
+  const double omega_1 =
+      (std::numbers::pi / span) * (std::numbers::pi / span) * std::sqrt(E * I / (rho * A));
   return relax(m, {dof(0, 0), dof(0, 1), dof(n, 1)}, n / 2, P, omega_1);
 }
 

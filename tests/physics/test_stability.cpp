@@ -56,7 +56,7 @@ using model = edem::model<double, 2, edem::no_damping, edem::central_difference,
                           angular_spring>;
 using edem::index_t;
 
-std::size_t dof(index_t i, int k) {
+std::size_t stability_dof(index_t i, int k) {
   return 2 * static_cast<std::size_t>(i) + static_cast<std::size_t>(k);
 }
 
@@ -93,7 +93,8 @@ std::vector<system_case> systems() {
          for (int i = 1; i < 5; ++i) m.fix(i, 1);
          return m;
        },
-       {dof(0, 0), dof(0, 1), dof(5, 0), dof(5, 1), dof(1, 1), dof(2, 1), dof(3, 1), dof(4, 1)},
+       {stability_dof(0, 0), stability_dof(0, 1), stability_dof(5, 0), stability_dof(5, 1),
+        stability_dof(1, 1), stability_dof(2, 1), stability_dof(3, 1), stability_dof(4, 1)},
        true});
   // (c) 2-D triangle of axial springs, pinned at 0, roller (y fixed) at 1
   out.push_back({"triangle",
@@ -109,7 +110,7 @@ std::vector<system_case> systems() {
                    m.fix(1, 1);
                    return m;
                  },
-                 {dof(0, 0), dof(0, 1), dof(1, 1)},
+                 {stability_dof(0, 0), stability_dof(0, 1), stability_dof(1, 1)},
                  false});
   // (d) three nodes, bent at B: two axial springs and a rotational spring at B; A fixed
   out.push_back({"3-node angular + axial",
@@ -124,7 +125,7 @@ std::vector<system_case> systems() {
                    m.fix(0);
                    return m;
                  },
-                 {dof(0, 0), dof(0, 1)},
+                 {stability_dof(0, 0), stability_dof(0, 1)},
                  false});
   return out;
 }
@@ -290,8 +291,8 @@ TEST_CASE("physics: an unstable run throws nonfinite_state naming the step and t
   m.fix(0);
   m.fix(2);
   m.allow_unstable_dt();
-  m.particles().x[dof(1, 0)] += 1e-3;
-  m.particles().x[dof(3, 0)] += 1e-3;
+  m.particles().x[stability_dof(1, 0)] += 1e-3;
+  m.particles().x[stability_dof(3, 0)] += 1e-3;
 
   auto all_finite = [&] {
     for (double x : m.particles().x)

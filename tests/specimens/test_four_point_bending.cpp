@@ -21,7 +21,7 @@
 #include <string>
 
 namespace {
-using params = edem::specimens::four_point_bending_params<double>;
+using bending_params = edem::specimens::four_point_bending_params<double>;
 }
 
 TEST_CASE("four-point bending: closed forms, numbers by hand") {
@@ -38,7 +38,7 @@ TEST_CASE("four-point bending: closed forms, numbers by hand") {
 }
 
 TEST_CASE("four-point bending: default specimen within 2 % of Euler-Bernoulli") {
-  const params p;  // 10 x 10 cm, 7.5 GPa, span 1.8 m, a = 0.6 m, 10 kN, spacing 0.1 m
+  const bending_params p;  // 10 x 10 cm, 7.5 GPa, span 1.8 m, a = 0.6 m, 10 kN, spacing 0.1 m
   edem::specimens::four_point_bending<double> s(p);
   const auto r = s.run();
   CHECK(r.converged);
@@ -62,7 +62,7 @@ TEST_CASE("four-point bending: default specimen within 2 % of Euler-Bernoulli") 
 
 TEST_CASE("four-point bending: the chain matches its closed form at small deflection") {
   for (const double spacing : {0.1, 0.05, 0.15}) {
-    params p;
+    bending_params p;
     p.load = 100.0;  // N: deflection 0.17 mm, geometric effects ~ 1e-8
     p.spacing = spacing;
     const auto r = edem::specimens::run_four_point_bending(p);
@@ -76,7 +76,7 @@ TEST_CASE("four-point bending: the chain matches its closed form at small deflec
 }
 
 TEST_CASE("four-point bending: kb calibration recovers the chain's exact kb") {
-  params p;
+  bending_params p;
   p.load = 100.0;
   const auto c = edem::specimens::calibrate_kb(p, {6e9, 9e9}, {0.9, 1.1});
   CHECK(c.trials.size() == 4);
@@ -88,7 +88,7 @@ TEST_CASE("four-point bending: kb calibration recovers the chain's exact kb") {
 }
 
 TEST_CASE("four-point bending: bad parameters are rejected with the value named") {
-  params p;
+  bending_params p;
   p.shear_span = 0.9;
   try {
     edem::specimens::four_point_bending<double> s(p);
@@ -98,10 +98,10 @@ TEST_CASE("four-point bending: bad parameters are rejected with the value named"
     CHECK(msg.find("shear span a") != std::string::npos);
     CHECK(msg.find("0.9") != std::string::npos);
   }
-  p = params{};
+  p = bending_params{};
   p.load = -1;
   CHECK_THROWS_AS(edem::specimens::four_point_bending<double>{p}, std::invalid_argument);
-  p = params{};
+  p = bending_params{};
   p.spacing = 2.0;
   CHECK_THROWS_AS(edem::specimens::four_point_bending<double>{p}, std::invalid_argument);
 }

@@ -15,11 +15,11 @@
 #include <string>
 
 namespace {
-using params = edem::specimens::two_rail_shear_params<double>;
+using rail_params = edem::specimens::two_rail_shear_params<double>;
 }
 
 TEST_CASE("two-rail shear: default specimen recovers G within 2 % (in fact 1e-3)") {
-  const params p;  // 8.9 mm, G 0.5 GPa, 600 x 150 mm, 25 mm cells
+  const rail_params p;  // 8.9 mm, G 0.5 GPa, 600 x 150 mm, 25 mm cells
   const auto r = edem::specimens::run_two_rail_shear(p);
   CHECK(r.converged);
   CHECK(r.nx == 24);
@@ -37,10 +37,10 @@ TEST_CASE("two-rail shear: default specimen recovers G within 2 % (in fact 1e-3)
 }
 
 TEST_CASE("two-rail shear: the end effect of the nominal reading shrinks with length") {
-  params p;
+  rail_params p;
   p.length = 1.2;
   const auto r = edem::specimens::run_two_rail_shear(p);
-  const auto r0 = edem::specimens::run_two_rail_shear(params{});
+  const auto r0 = edem::specimens::run_two_rail_shear(rail_params{});
   CHECK(r.converged);
   CHECK(std::abs(r.rel_error) < 1e-4);
   CHECK(r.g_nominal > r0.g_nominal);
@@ -51,7 +51,7 @@ TEST_CASE("two-rail shear: the end effect of the nominal reading shrinks with le
 }
 
 TEST_CASE("two-rail shear: rectangular cells and the orthotropic edge rule keep G") {
-  params p;
+  rail_params p;
   p.length = 0.64;  // 0.64 / 0.03 -> 22 cells of 29.09 mm; gap 0.15 / 0.03 = 5 cells of 30 mm
   p.cell = 0.03;
   const auto r = edem::specimens::run_two_rail_shear(p);
@@ -60,7 +60,7 @@ TEST_CASE("two-rail shear: rectangular cells and the orthotropic edge rule keep 
   CHECK(r.kg_lattice == doctest::Approx(0.0089 * (r.cell_x * r.cell_x + r.cell_y * r.cell_y) /
                                         (2 * r.cell_x * r.cell_y)));
   CHECK(std::abs(r.rel_error) < 1e-3);
-  params q;
+  rail_params q;
   q.modulus_x = 6e9;  // Pa: plywood-like in-plane moduli instead of the isotropic rule
   q.modulus_y = 3e9;
   const auto o = edem::specimens::run_two_rail_shear(q);
@@ -70,7 +70,7 @@ TEST_CASE("two-rail shear: rectangular cells and the orthotropic edge rule keep 
 }
 
 TEST_CASE("two-rail shear: kg calibration recovers the lattice relation kg = t") {
-  const auto c = edem::specimens::calibrate_kg(params{}, {0.4e9, 0.6e9}, {0.9, 1.1});
+  const auto c = edem::specimens::calibrate_kg(rail_params{}, {0.4e9, 0.6e9}, {0.9, 1.1});
   CHECK(c.trials.size() == 4);
   for (const auto& t : c.trials) CHECK(t.converged);
   CHECK(c.kg_lattice == doctest::Approx(0.0089));
@@ -78,7 +78,7 @@ TEST_CASE("two-rail shear: kg calibration recovers the lattice relation kg = t")
 }
 
 TEST_CASE("two-rail shear: bad parameters are rejected with the value named") {
-  params p;
+  rail_params p;
   p.gap = -0.125;
   try {
     edem::specimens::two_rail_shear<double> s(p);
@@ -88,7 +88,7 @@ TEST_CASE("two-rail shear: bad parameters are rejected with the value named") {
     CHECK(msg.find("gap") != std::string::npos);
     CHECK(msg.find("= -0.125") != std::string::npos);
   }
-  p = params{};
+  p = rail_params{};
   p.cell = 0.1;  // 0.15 / 0.1 -> 2 rows: allowed; 0.15 -> 1 row: rejected
   CHECK_NOTHROW(edem::specimens::two_rail_shear<double>{p});
   p.cell = 0.15;
