@@ -25,7 +25,17 @@ edem_target_speed(edem_tests)
 # Every test file includes Eigen, doctest and most of edem: parse them once. main.cpp is
 # left out because it must define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN before doctest.h.
 target_precompile_headers(edem_tests PRIVATE <doctest/doctest.h> <edem/edem.hpp>)
-set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
+# Unity build (EDEM_UNITY_TESTS, default ON): the test files are compiled in batches of
+# EDEM_UNITY_BATCH, so a model type several tests use is instantiated and optimised once per
+# batch instead of once per file. A test file's helpers are therefore visible to the other
+# files of its batch: names in a test's anonymous namespace must not collide with another
+# test's (the dev preset builds without unity and catches a file that leans on a neighbour).
+option(EDEM_UNITY_TESTS "Compile edem_tests as a unity build (batches of test files)" ON)
+set(EDEM_UNITY_BATCH 8 CACHE STRING "Test files per unity batch (EDEM_UNITY_TESTS)")
+if(EDEM_UNITY_TESTS)
+  set_target_properties(edem_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${EDEM_UNITY_BATCH})
+endif()
 
 # One ctest test per TEST_CASE, listed after each build (no re-configure for new cases).
 # OMP_WAIT_POLICY=PASSIVE: ctest runs tests side by side on few cores, and a spinning
@@ -55,6 +65,11 @@ if(EDEM_HAVE_OPENMP)
   set_source_files_properties(odr/odr_omp.cpp PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
   edem_target_warnings(edem_odr_test)
   edem_target_speed(edem_odr_test)
+  # Unoptimised: nothing is inlined, so each unit's copy of every inline function reaches the
+  # linker, which is where an ODR clash between the two settings would show; -O0 is also
+  # several times quicker to build than the presets' optimised flags, and 50 steps run in
+  # a fraction of a second.
+  target_compile_options(edem_odr_test PRIVATE -O0 -g0)
   add_test(NAME odr.openmp_and_serial COMMAND edem_odr_test)
   set_tests_properties(odr.openmp_and_serial PROPERTIES LABELS unit ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endif()
