@@ -13,6 +13,8 @@ if(edem_must_compile)
   add_library(edem_static_checks OBJECT ${edem_must_compile})
   target_link_libraries(edem_static_checks PRIVATE edem::edem)
   edem_target_warnings(edem_static_checks)
+  # Only compiled, never linked or run: optimising and debug information would be wasted work.
+  target_compile_options(edem_static_checks PRIVATE -O0 -g0)
 endif()
 
 # The compiler is run by hand (not through a target) so a failure is a test result, not a
