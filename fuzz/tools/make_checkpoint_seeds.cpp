@@ -3,8 +3,9 @@
 // the fuzz target's small wall, at rest and after 1500 steps (springs broken), each in both
 // input modes (first byte 0: as is; 1: length and checksum recomputed by the target).
 // Rebuild the seeds whenever the checkpoint format or the wall changes:
-//     c++ -std=c++20 -Iinclude -I/usr/include/eigen3 fuzz/tools/make_checkpoint_seeds.cpp \
-//         -o /tmp/seeds && /tmp/seeds fuzz/corpus/checkpoint
+//     c++ -std=c++20 -Iinclude -I/usr/include/eigen3 -o /tmp/seeds
+//         fuzz/tools/make_checkpoint_seeds.cpp && /tmp/seeds fuzz/corpus/checkpoint
+// (one command, written on two lines)
 #include <edem/io/checkpoint.hpp>
 #include <edem/specimens/shear_wall.hpp>
 
