@@ -25,6 +25,7 @@
 #include <edem/edem.hpp>
 #include <edem/specimens/benchmark_lattice.hpp>
 #include <edem/specimens/shear_wall.hpp>
+#include <edem/testing/benchmark.hpp>
 
 #include <chrono>
 #include <random>
@@ -60,23 +61,14 @@ lattice_model<S, Normal, Rotational> make_lattice(const lattice_options& o, std:
   return m;
 }
 
-void set_counters(benchmark::State& state, std::size_t springs) {
-  const auto s = static_cast<double>(springs);
-  state.counters["springs"] = s;
-  state.counters["springs_per_second"] =
-      benchmark::Counter(s, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["ns_per_spring"] = benchmark::Counter(
-      s, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-}
-
+/// One full step per iteration, counters springs, springs_per_second and ns_per_spring
+/// (edem/testing/benchmark.hpp); `springs` is the lattice builder's count, which must be the
+/// model's.
 template <class Model, class Observer>
 void time_steps(benchmark::State& state, Model& m, std::size_t springs, Observer& observer) {
-  m.step(observer);  // prepare (damping, buffers, dt check) outside the timed loop
-  for (auto _ : state) {
-    m.step(observer);
-    benchmark::DoNotOptimize(m.particles().x.data());
-  }
-  set_counters(state, springs);
+  if (springs != edem::testing::spring_count(m))
+    state.SkipWithError("the lattice's spring count is not the model's");
+  edem::testing::benchmark_step(state, m, observer);
 }
 
 template <class S, class Rotational = angular_linear>
@@ -182,20 +174,11 @@ void BM_lattice_step_breakable(benchmark::State& state) {
 }
 
 /// One store alone on the lattice's topology: the scatter assembly's pass over it (the
-/// kernel chunk by chunk, each chunk's forces added to the particles).
+/// kernel chunk by chunk, each chunk's forces added to the particles;
+/// edem::testing::benchmark_kernel).
 template <class Model, class Spring>
 void time_kernel(benchmark::State& state, Model& m) {
-  m.evaluate_forces();  // prepares the parts
-  auto& store = m.template springs<Spring>();
-  auto& p = m.particles();
-  auto& breaks = store.thread_broken[0];
-  const auto all = [](edem::index_t) { return true; };
-  for (auto _ : state) {
-    store.template accumulate<false>(p, 0, store.size(), breaks, all);
-    benchmark::DoNotOptimize(p.f.data());
-  }
-  if (!breaks.empty()) state.SkipWithError("a spring broke in a kernel benchmark");
-  set_counters(state, store.size());
+  edem::testing::benchmark_kernel<Spring>(state, m);
 }
 
 template <class Spring>

@@ -12,6 +12,8 @@ foreach(f IN ITEMS
     "${PREFIX}/${INCLUDEDIR}/edem/io/vtk.hpp"
     "${PREFIX}/${INCLUDEDIR}/edem/io/csv.hpp"
     "${PREFIX}/${INCLUDEDIR}/edem/io/checkpoint.hpp"
+    "${PREFIX}/${INCLUDEDIR}/edem/testing/conformance.hpp"
+    "${PREFIX}/${INCLUDEDIR}/edem/testing/benchmark.hpp"
     "${_doc}/LICENSE"
     "${_doc}/method.md"
     "${_doc}/architecture.md")
