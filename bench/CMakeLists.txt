@@ -16,6 +16,18 @@ if(EDEM_NATIVE)
   target_compile_options(edem_bench PRIVATE -march=native)
 endif()
 
+# examples/bench_custom_law.cpp: a user law (examples/foschi_nail.hpp) timed against the
+# built-in trilinear nail law with edem/testing/benchmark.hpp (docs/extending.md section 1.7).
+add_executable(bench_custom_law "${PROJECT_SOURCE_DIR}/examples/bench_custom_law.cpp")
+target_link_libraries(bench_custom_law PRIVATE edem::edem benchmark::benchmark_main)
+edem_target_warnings(bench_custom_law)
+edem_target_speed(bench_custom_law)
+if(EDEM_NATIVE)
+  target_compile_options(bench_custom_law PRIVATE -march=native)
+endif()
+add_test(NAME bench.custom_law_smoke COMMAND bench_custom_law --benchmark_min_time=0.01)
+set_tests_properties(bench.custom_law_smoke PROPERTIES LABELS bench)
+
 # Not a measurement: just proves every benchmark runs (Google Benchmark 1.7: seconds),
 # without the n = 500 lattices (1.5e6 springs each: minutes to build in a Debug build).
 add_test(NAME bench.smoke COMMAND edem_bench --benchmark_min_time=0.01 "--benchmark_filter=-/500")

@@ -2,7 +2,9 @@
 # Each examples/<stem>.cpp is a program named <stem>; examples/support/ holds what they share
 # (the edem_examples_support target, defined by the top-level CMakeLists.txt: headers for the
 # examples only, not part of the library, with CLI11 for the command lines).
+# bench_custom_law.cpp is a Google Benchmark program: bench/CMakeLists.txt builds it.
 file(GLOB edem_example_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+list(FILTER edem_example_sources EXCLUDE REGEX "/bench_custom_law\\.cpp$")
 foreach(src IN LISTS edem_example_sources)
   get_filename_component(stem "${src}" NAME_WE)
   add_executable(${stem} "${src}")

@@ -23,7 +23,7 @@ foreach(f IN ITEMS
 endforeach()
 file(GLOB_RECURSE _headers RELATIVE "${PREFIX}/${INCLUDEDIR}" "${PREFIX}/${INCLUDEDIR}/*")
 foreach(h IN LISTS _headers)
-  if(h MATCHES "(^edem_examples/|/json\\.hpp$|/svg\\.hpp$|/cli\\.hpp$)")
+  if(h MATCHES "(^edem_examples/|/json\\.hpp$|/svg\\.hpp$|/cli\\.hpp$|/foschi_nail\\.hpp$)")
     message(FATAL_ERROR "installed, but the examples' own header, not the library's: ${h}")
   endif()
 endforeach()
