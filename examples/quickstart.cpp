@@ -6,6 +6,7 @@
 #include <edem/edem.hpp>
 
 #include <cstdio>
+#include <iostream>
 
 int main() {
   using beam = edem::model<double, 2, edem::particle_viscous, edem::central_difference,
@@ -29,7 +30,10 @@ int main() {
   m.add_load(n / 2, {0.0, -P});
 
   std::printf("stable dt %.3g s, using %.3g s\n", m.stable_dt(), m.dt());
-  m.run(100000);  // 0.5 s of simulated time: long enough to settle
+  // 0.5 s of simulated time: long enough to settle; a progress line every 25 000 steps
+  edem::progress_printer progress(std::cout, {.total_steps = 100000, .every_steps = 25000,
+                                              .label = "quickstart"});
+  m.run(100000, progress);
   const double mid = -m.particles().position(n / 2)[1];
   const double theory = P * length * length * length / (48 * E * I);
   std::printf("mid-span deflection %.5f mm, Euler-Bernoulli %.5f mm (%+.2f %%)\n", mid * 1e3,

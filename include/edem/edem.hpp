@@ -36,6 +36,7 @@
 #include "model/events.hpp"
 #include "model/model.hpp"
 #include "model/particles.hpp"
+#include "model/progress.hpp"
 #include "model/spring_store.hpp"
 #include "params/paper.hpp"
 #include "version.hpp"
