@@ -201,9 +201,10 @@ int run_wall(const options& o, const std::filesystem::path& out) {
     curve_row(s);
     if (progress.due(s.step))
       std::fprintf(stderr,
-                   "  %3.0f %%  t %7.2f s  A %8.2f mm  load %7.3f kN  failures %zu  (%.1f s)\n",
+                   "  %3.0f %%  t %7.2f s  A %8.2f mm  load %7.3f kN  failures %zu  (%.1f s, ETA "
+                   "%.1f s)\n",
                    progress.percent(s.step), s.time, s.displacement * 1e3, s.load * 1e-3,
-                   rec.failures.size(), progress.seconds());
+                   rec.failures.size(), progress.seconds(), progress.eta(s.step));
   };
   auto on_failure = [&](const Wall&, const shear_wall_failure& f) { fail_csv.add(f); };
   const std::uint64_t start_step = wall.model().step_count();

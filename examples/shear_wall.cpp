@@ -266,9 +266,9 @@ int run(int argc, char** argv) {
     if (progress.due(s.step)) {
       std::printf(
           "  %3.0f %%  t %6.2f s  A %7.2f mm  load %6.3f kN  drag %5.3f kN  failures %zu  (%.1f "
-          "s)\n",
+          "s, ETA %.1f s)\n",
           progress.percent(s.step), s.time, s.displacement * 1e3, s.load * 1e-3, s.drag * 1e-3,
-          rec.failures.size(), progress.seconds());
+          rec.failures.size(), progress.seconds(), progress.eta(s.step));
       std::fflush(stdout);
     }
   };

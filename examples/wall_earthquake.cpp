@@ -287,9 +287,10 @@ int run(int argc, char** argv) {
     }
     vtk.on_sample(w, s.step);
     if (progress.due(s.step))
-      std::fprintf(stderr, "  %3.0f %%  t %6.2f s  drift %8.2f mm  failures %zu  (%.1f s)\n",
+      std::fprintf(stderr,
+                   "  %3.0f %%  t %6.2f s  drift %8.2f mm  failures %zu  (%.1f s, ETA %.1f s)\n",
                    progress.percent(s.step), s.time, s.displacement * 1e3, rec.failures.size(),
-                   progress.seconds());
+                   progress.seconds(), progress.eta(s.step));
   };
   auto on_failure = [&](const wall_type&, const shear_wall_failure& f) { fail_csv.add(f); };
   // the run stops early at twice the collapse angle, tested every `chunk` steps

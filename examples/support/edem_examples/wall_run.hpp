@@ -223,7 +223,10 @@ class progress {
  public:
   progress(std::uint64_t total, std::uint64_t parts, std::uint64_t step_now,
            std::chrono::steady_clock::time_point start)
-      : m_total(total), m_part(std::max<std::uint64_t>(1, total / parts)), m_start(start) {
+      : m_total(total),
+        m_part(std::max<std::uint64_t>(1, total / parts)),
+        m_first(step_now),
+        m_start(start) {
     while (m_next < step_now) m_next += m_part;
   }
   /// True (once) when a line is due at `step`.
@@ -239,9 +242,16 @@ class progress {
   [[nodiscard]] double seconds() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
   }
+  /// s of wall-clock time left at `step`: the time per step of this run so far (a resumed
+  /// run counts from the step it resumed at) times the steps left; 0 before the first step.
+  [[nodiscard]] double eta(std::uint64_t step) const {
+    if (step <= m_first) return 0.0;
+    const double left = step < m_total ? static_cast<double>(m_total - step) : 0.0;
+    return seconds() / static_cast<double>(step - m_first) * left;
+  }
 
  private:
-  std::uint64_t m_total, m_part, m_next = 0;
+  std::uint64_t m_total, m_part, m_first, m_next = 0;
   std::chrono::steady_clock::time_point m_start;
 };
 
