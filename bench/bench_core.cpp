@@ -185,9 +185,9 @@ void BM_lattice_step_breakable(benchmark::State& state) {
 /// kernel chunk by chunk, each chunk's forces added to the particles).
 template <class Model, class Spring>
 void time_kernel(benchmark::State& state, Model& m) {
-  m.evaluate_forces();  // prepares the parts
-  auto& store = m.template springs<Spring>();
-  auto& p = m.particles();
+  m.evaluate_forces();                                           // prepares the parts
+  auto& store = edem::detail::model_access::springs<Spring>(m);  // the kernel on its own
+  auto& p = edem::detail::model_access::particles(m);
   auto& breaks = store.thread_broken[0];
   const auto all = [](edem::index_t) { return true; };
   for (auto _ : state) {
@@ -238,7 +238,11 @@ void BM_kernel_joint(benchmark::State& state) {
       }
     }
   std::uniform_real_distribution<double> offset(-amplitude, amplitude);
-  for (auto& x : m.particles().x) x += offset(rng);
+  for (edem::index_t i = 0; i < m.particles().size(); ++i) {
+    const double dx = offset(rng);
+    const double dy = offset(rng);
+    m.set_position(i, m.particles().position(i) + edem::vec<double, 2>(dx, dy));
+  }
   time_kernel<M, Spring>(state, m);
 }
 
@@ -249,7 +253,7 @@ void BM_integrate(benchmark::State& state) {
   std::size_t springs = 0;
   auto m = make_lattice<S>(o, springs);
   m.step();
-  auto& p = m.particles();
+  auto& p = edem::detail::model_access::particles(m);  // the integrator on its own
   for (auto _ : state) {
     edem::central_difference::after_forces<true>(p, S(0.002));
     benchmark::DoNotOptimize(p.x.data());

@@ -224,7 +224,7 @@ double measured_damping_ratio(const typename Damping::template params<double>& d
   m.template add<spring>({0, 1}, {k});
   m.fix(0);
   m.fix(1, 1);
-  m.particles().set_position(1, {1.01, 0.0});  // released from 10 mm
+  m.set_position(1, {1.01, 0.0});  // released from 10 mm
   std::vector<double> peaks;
   double u_prev = 0.01, u_now = 0.01;
   while (peaks.size() < 6) {
@@ -270,7 +270,7 @@ double oscillator_error(int steps) {
   m.fix(0);
   m.fix(1, 1);
   // consistent start for half-step velocities: v(-1/2) = v(0) - dt/2 a(0), a(0) = -omega^2 u0
-  m.particles().set_velocity(1, {dt / 2 * omega * omega * u0, 0.0});
+  m.set_velocity(1, {dt / 2 * omega * omega * u0, 0.0});
   const double wd = omega * std::sqrt(1 - zeta * zeta);
   double err = 0;
   for (int n = 1; n <= steps; ++n) {

@@ -125,7 +125,7 @@ TEST_CASE("nailing: a linear CN50 nail pulls with k s (k = P1/D1 = 1.25e6 N/m)")
   REQUIRE(n.size() == 1);
   // move the panel particle by d; the frame particle (and everything else) stays
   const V d(1e-4, -2e-4);
-  m.particles().set_position(n[0].panel_node, at[0] + d);
+  m.set_position(n[0].panel_node, at[0] + d);
   m.evaluate_forces();
   const V f = m.particles().force(n[0].frame_node);
   CHECK(f[0] == doctest::Approx(k_cn50 * d[0]).epsilon(1e-9));  // 125 N

@@ -44,12 +44,11 @@ double total_mass(const panel_model& m) {
 /// Moves every particle by u = eps x (homogeneous strain, no rotation) and returns the
 /// springs' energy [J].
 double energy_at_strain(panel_model& m, double exx, double eyy, double gxy) {
-  auto& p = m.particles();
+  const auto& p = m.particles();
   for (edem::index_t i = 0; i < p.size(); ++i) {
     const auto o = p.offset(i);
     const double x = p.x0[o], y = p.x0[o + 1];
-    p.x[o] = x + exx * x + gxy / 2 * y;
-    p.x[o + 1] = y + gxy / 2 * x + eyy * y;
+    m.set_position(i, {x + exx * x + gxy / 2 * y, y + gxy / 2 * x + eyy * y});
   }
   return m.spring_energy();
 }

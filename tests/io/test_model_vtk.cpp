@@ -36,10 +36,11 @@ model_t three_particles() {
   m.add<normal>({0, 1}, {100.0});
   m.add<normal>({1, 2}, {100.0});
   m.add<rotational>({0, 1, 2}, {1.0});
-  m.particles().set_position(2, V(1.0, 1.5));
-  m.particles().set_velocity(1, V(0.25, -0.5));
-  m.springs<normal>().broken[1] = 1;
-  m.springs<normal>().force[0] = 2.5;
+  m.set_position(2, V(1.0, 1.5));
+  m.set_velocity(1, V(0.25, -0.5));
+  auto& st = edem::detail::model_access::springs<normal>(m);  // planted kernel output
+  st.broken[1] = 1;
+  st.force[0] = 2.5;
   return m;
 }
 }  // namespace
@@ -94,7 +95,10 @@ TEST_CASE("io: write_vtk writes every particle and every spring store of a model
 TEST_CASE("io: write_vtk refuses a non-finite value and leaves no file") {
   edem::io::test::temp_dir dir;
   model_t m = three_particles();
-  m.particles().set_velocity(0, V(std::numeric_limits<double>::quiet_NaN(), 0.0));
+  // a state the model's mutators refuse (set_velocity wants finite components), as a
+  // diverged run leaves it
+  edem::detail::model_access::particles(m).set_velocity(
+      0, V(std::numeric_limits<double>::quiet_NaN(), 0.0));
   CHECK_THROWS_AS(edem::io::write_vtk(m, dir / "model.vtk"), std::invalid_argument);
   CHECK(dir.entries().empty());
 }

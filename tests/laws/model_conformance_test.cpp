@@ -39,7 +39,7 @@ one_spring_model<S> loaded(const edem::vec<S, 2>& xi, const edem::vec<S, 2>& xj,
   m.add_particle(xi, S(1));
   m.add_particle(xj, S(1));
   m.template add<Spring>({0, 1}, p, ref...);
-  m.particles().set_position(1, xj + u);
+  m.set_position(1, xj + u);
   m.evaluate_forces();
   return m;
 }
@@ -116,8 +116,8 @@ TEST_CASE("conformance: nodal force = -dE/dx (finite differences of the model en
   m.add<bond>({0, 2}, edem::paper::cn50<S>());
   // a configuration inside branches (no breakpoint within the FD step): nail slip 4.47 mm,
   // clamp +0.22 mm (first branch), bond +1.0 mm (second branch)
-  m.particles().set_position(1, {0.004, -0.002});
-  m.particles().set_position(2, {0.3006, 0.4008});
+  m.set_position(1, {0.004, -0.002});
+  m.set_position(2, {0.3006, 0.4008});
   m.evaluate_forces();
   const double h = 1e-7;
   for (edem::index_t i = 0; i < 3; ++i)
@@ -127,12 +127,12 @@ TEST_CASE("conformance: nodal force = -dE/dx (finite differences of the model en
       auto x = m.particles().position(i);
       const auto x0 = x;
       x[k] += h;
-      m.particles().set_position(i, x);
+      m.set_position(i, x);
       const double e_plus = m.spring_energy();
       x[k] -= 2 * h;
-      m.particles().set_position(i, x);
+      m.set_position(i, x);
       const double e_minus = m.spring_energy();
-      m.particles().set_position(i, x0);
+      m.set_position(i, x0);
       const double f = m.particles().force(i)[k];
       CHECK(-(e_plus - e_minus) / (2 * h) == doctest::Approx(f).epsilon(1e-6).scale(1.0));
     }

@@ -13,7 +13,7 @@ int main() {
   const auto b = m.add_particle({1.0, 0.0}, 1.0);
   m.add<normal>({a, b}, {100.0});
   m.fix(a);
-  m.particles().set_position(b, {1.01, 0.0});  // stretched by 1 cm, released
+  m.set_position(b, {1.01, 0.0});  // stretched by 1 cm, released
   // undamped oscillator, omega = 10 rad/s: after a quarter period the spring is at rest
   // length; run half a period and the stretch is reversed
   const double half_period = 3.14159265358979323846 / 10.0;

@@ -24,6 +24,17 @@ template <class S, class Rotational = edem::spring<edem::angular, edem::linear>>
 using lattice = edem::model<S, 2, edem::mass_proportional, edem::central_difference,
                             edem::spring<edem::axial, edem::linear>, Rotational>;
 
+/// Sets velocity coordinate r of every particle (particle r / 2, coordinate r % 2) to
+/// value(r).
+template <class Model, class F>
+void set_velocities(Model& m, F&& value) {
+  using S = typename Model::scalar;
+  for (edem::index_t i = 0; i < m.particles().size(); ++i) {
+    const auto r = 2 * static_cast<std::size_t>(i);
+    m.set_velocity(i, {static_cast<S>(value(r)), static_cast<S>(value(r + 1))});
+  }
+}
+
 template <class V>
 bool same_bits(const V& a, const V& b) {
   return a.size() == b.size() &&
@@ -56,8 +67,9 @@ using lattice_angular = edem::spring<edem::angular, edem::linear>;
 /// same bits, and a run that moved.
 template <class Model>
 void check_same_run(Model& one, Model& other) {
-  for (std::size_t r = 0; r < one.particles().v.size(); ++r)
-    one.particles().v[r] = other.particles().v[r] = 0.05 * std::sin(0.37 * double(r));
+  const auto field = [](std::size_t r) { return 0.05 * std::sin(0.37 * double(r)); };
+  set_velocities(one, field);
+  set_velocities(other, field);
   one.run(1000);
   other.run(1000);
   CHECK(same_bits(one.particles().x, other.particles().x));
@@ -180,8 +192,9 @@ TEST_CASE("scatter assembly: breaking joints with dashpots, gravity and loads on
     for (int i = 0; i < n; ++i) m.fix(id(i, 0));
     m.set_gravity({0.0, -9.81});
     m.add_load(id(n / 2, n - 1), {2000.0, 0.0}, [](double t) { return std::sin(300.0 * t); });
-    for (std::size_t r = 0; r < m.particles().v.size(); ++r)
-      m.particles().v[r] = 10.0 * std::sin(0.37 * double(r)) * std::cos(0.011 * double(r));
+    set_velocities(m, [](std::size_t r) {
+      return 10.0 * std::sin(0.37 * double(r)) * std::cos(0.011 * double(r));
+    });
     m.set_threads(threads, 0);
     return m;
   };
@@ -232,8 +245,9 @@ TEST_CASE("models stepped on one thread each inside the caller's parallel region
         list->emplace_back(0.002, edem::mass_proportional::params<double>{0.001});
         build(list->back(), 16 + 4 * k);
         list->back().set_assembly(a);
-        for (std::size_t r = 0; r < list->back().particles().v.size(); ++r)
-          list->back().particles().v[r] = 0.05 * std::sin(0.37 * (double(r) + 11.0 * k));
+        set_velocities(list->back(), [k](std::size_t r) {
+          return 0.05 * std::sin(0.37 * (double(r) + 11.0 * k));
+        });
       }
     }
     for (auto& m : alone) m.run(200);
@@ -282,9 +296,12 @@ TEST_CASE("kernel variants compute the default's forces to within rounding") {
   build(base, n);
   // displace every particle so that every spring carries force
   auto perturb = [](auto& m) {
-    for (std::size_t r = 0; r < m.particles().x.size(); ++r)
-      m.particles().x[r] +=
-          static_cast<typename std::decay_t<decltype(m)>::scalar>(0.01 * std::sin(1.7 * double(r)));
+    using S = typename std::decay_t<decltype(m)>::scalar;
+    const auto d = [](std::size_t r) { return static_cast<S>(0.01 * std::sin(1.7 * double(r))); };
+    for (edem::index_t i = 0; i < m.particles().size(); ++i) {
+      const auto r = 2 * static_cast<std::size_t>(i);
+      m.set_position(i, m.particles().position(i) + edem::vec<S, 2>(d(r), d(r + 1)));
+    }
   };
   perturb(base);
   base.evaluate_forces();

@@ -57,21 +57,41 @@ inline std::vector<std::size_t> free_dofs(std::size_t n_dofs,
 /// is h^2/6 f''' ~ (h/L)^2/6 relative (f''' of the geometry ~ k/L^2), the rounding error is
 /// ~ eps |x| / h relative (positions are known to eps |x|, divided by the step 2h): with
 /// h = 1e-5 L both are ~ 2e-11, far inside the 1e-9 margins the tests allow.
+/// Sets position coordinate `dof` (particle dof / D, coordinate dof % D) to `value` [m].
+template <class Model>
+void set_position_dof(Model& m, std::size_t dof, typename Model::scalar value) {
+  const std::size_t d = static_cast<std::size_t>(Model::dim);
+  const auto i = static_cast<edem::index_t>(dof / d);
+  auto x = m.particles().position(i);
+  x[static_cast<Eigen::Index>(dof % d)] = value;
+  m.set_position(i, x);
+}
+
+/// Sets velocity coordinate `dof` to `value` [m/s] (as set_position_dof).
+template <class Model>
+void set_velocity_dof(Model& m, std::size_t dof, typename Model::scalar value) {
+  const std::size_t d = static_cast<std::size_t>(Model::dim);
+  const auto i = static_cast<edem::index_t>(dof / d);
+  auto v = m.particles().velocity(i);
+  v[static_cast<Eigen::Index>(dof % d)] = value;
+  m.set_velocity(i, v);
+}
+
 template <class Model>
 Eigen::MatrixXd fd_stiffness(Model& m, const std::vector<std::size_t>& dofs, double h) {
-  auto& p = m.particles();
+  const auto& p = m.particles();
   const auto n = static_cast<Eigen::Index>(dofs.size());
   Eigen::MatrixXd K(n, n);
   for (Eigen::Index c = 0; c < n; ++c) {
     const std::size_t col = dofs[static_cast<std::size_t>(c)];
     const double x_saved = p.x[col];
-    p.x[col] = x_saved + h;
+    set_position_dof(m, col, x_saved + h);
     m.evaluate_forces();
     std::vector<double> f_plus = p.f;
-    p.x[col] = x_saved - h;
+    set_position_dof(m, col, x_saved - h);
     m.evaluate_forces();
     std::vector<double> f_minus = p.f;
-    p.x[col] = x_saved;
+    set_position_dof(m, col, x_saved);
     for (Eigen::Index r = 0; r < n; ++r) {
       const std::size_t row = dofs[static_cast<std::size_t>(r)];
       K(r, c) = -(f_plus[row] - f_minus[row]) / (2.0 * h);

@@ -58,7 +58,7 @@ double simulate(std::uint64_t n_steps, start how, double* damping_coefficient = 
   m.template add<axial_spring>({0, i}, {stiff});
   m.fix(0);
   m.fix(i, 1);
-  m.particles().x[2] = L0 + u0;
+  m.set_position(i, {L0 + u0, 0.0});
   if constexpr (std::is_same_v<Integrator, edem::central_difference>) {
     // The stored velocity is v(-1/2). Leapfrog is second order as a map of the pair
     // (x(n), v(n-1/2)); starting it from v(-1/2) = v0 instead of the true
@@ -66,9 +66,9 @@ double simulate(std::uint64_t n_steps, start how, double* damping_coefficient = 
     // is carried (not damped out) to time T: the whole run is then only first order.
     const double C = 2.0 * zeta * std::sqrt(mass * stiff);
     const double a0 = (-stiff * u0 - C * v0) / mass;
-    m.particles().v[2] = how == start::consistent ? v0 - 0.5 * dt * a0 : v0;
+    m.set_velocity(i, {how == start::consistent ? v0 - 0.5 * dt * a0 : v0, 0.0});
   } else {
-    m.particles().v[2] = v0;  // velocity Verlet stores v(0)
+    m.set_velocity(i, {v0, 0.0});  // velocity Verlet stores v(0)
   }
   m.run(n_steps);
   if (damping_coefficient)

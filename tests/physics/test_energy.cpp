@@ -87,10 +87,11 @@ TEST_CASE("physics: undamped linear chain, leapfrog energy bounded by (w dt)^2/4
 
   // Random initial displacement and half-step velocity v(-1/2) of the free particles.
   edem_physics::splitmix rng(12345);
-  auto& p = m.particles();
+  const auto& p = m.particles();
   for (int i = 1; i < n_particles - 1; ++i) {
-    p.x[static_cast<std::size_t>(2 * i)] += 0.02 * rng.symmetric();
-    p.v[static_cast<std::size_t>(2 * i)] = 0.2 * rng.symmetric();  // m/s, ~ w * 0.02 m
+    const auto r = static_cast<std::size_t>(2 * i);
+    edem_physics::set_position_dof(m, r, p.x[r] + 0.02 * rng.symmetric());
+    edem_physics::set_velocity_dof(m, r, 0.2 * rng.symmetric());  // m/s, ~ w * 0.02 m
   }
 
   const std::size_t n_dofs = p.v.size();
@@ -179,11 +180,12 @@ TEST_CASE(
   m.fix(0);
   m.fix(n_particles - 1);
   for (int i = 1; i < n_particles - 1; ++i) m.fix(i, 1);
-  auto& p = m.particles();
+  const auto& p = m.particles();
   const Eigen::VectorXd a0 = -(K * u0).cwiseQuotient(M);
   for (int i = 1; i < n_particles - 1; ++i) {
-    p.x[static_cast<std::size_t>(2 * i)] += u0[i - 1];
-    p.v[static_cast<std::size_t>(2 * i)] = -0.5 * dt * a0[i - 1];
+    const auto r = static_cast<std::size_t>(2 * i);
+    edem_physics::set_position_dof(m, r, p.x[r] + u0[i - 1]);
+    edem_physics::set_velocity_dof(m, r, -0.5 * dt * a0[i - 1]);
   }
   double E0 = 0.0, max_dev = 0.0;
   std::vector<double> v_minus;

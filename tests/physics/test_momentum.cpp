@@ -111,10 +111,10 @@ TEST_CASE("physics: free-floating 2-D lattice conserves linear and angular momen
   // Random velocities (~1 m/s: ~1 % strains) plus a rigid spin of 0.3 rad/s, so the lattice
   // turns through ~ 0.3 * t_end rad while it vibrates: finite rotations of every spring.
   edem_physics::splitmix rng(2024);
-  auto& p = m.particles();
+  const auto& p = m.particles();
   for (index_t i = 0; i < p.size(); ++i) {
     const auto x = p.position(i);
-    p.set_velocity(i, {rng.symmetric() - 0.3 * x[1], rng.symmetric() + 0.3 * x[0]});
+    m.set_velocity(i, {rng.symmetric() - 0.3 * x[1], rng.symmetric() + 0.3 * x[0]});
   }
 
   const totals t0 = sums(m);

@@ -148,7 +148,12 @@ double m_norm(const model& m, const std::vector<double>& rest,
 /// Random displacement of amplitude 1e-6 m on the free coordinates, zero velocity.
 void perturb(model& m, const std::vector<std::size_t>& free, std::uint64_t seed) {
   edem_physics::splitmix rng(seed);
-  for (std::size_t r : free) m.particles().x[r] += 1e-6 * rng.symmetric();
+  for (std::size_t r : free) {
+    const auto i = static_cast<edem::index_t>(r / 2);
+    auto x = m.particles().position(i);
+    x[static_cast<Eigen::Index>(r % 2)] += 1e-6 * rng.symmetric();
+    m.set_position(i, x);
+  }
 }
 
 }  // namespace
@@ -290,8 +295,8 @@ TEST_CASE("physics: an unstable run throws nonfinite_state naming the step and t
   m.fix(0);
   m.fix(2);
   m.allow_unstable_dt();
-  m.particles().x[dof(1, 0)] += 1e-3;
-  m.particles().x[dof(3, 0)] += 1e-3;
+  m.set_position(1, m.particles().position(1) + edem::vec<double, 2>(1e-3, 0.0));
+  m.set_position(3, m.particles().position(3) + edem::vec<double, 2>(1e-3, 0.0));
 
   auto all_finite = [&] {
     for (double x : m.particles().x)

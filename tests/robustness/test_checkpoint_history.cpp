@@ -73,7 +73,7 @@ TEST_CASE("checkpoint: restore includes the slip_pinching history; the run conti
   joint_model amnesic(dt);
   build(amnesic);
   edem::io::restore_checkpoint(amnesic, bytes);
-  amnesic.springs<nail>().state[0] = {};
+  edem::detail::model_access::springs<nail>(amnesic).state[0] = {};
 
   const auto f_ref = run_forces(ref, 400);
   const auto f_restored = run_forces(restored, 400);

@@ -56,10 +56,10 @@ TEST_CASE(
   m.evaluate_forces();
   CHECK(m.particles().f == std::vector<double>{0, 0, 0, 0});
   // nodes driven through each other: finite throughout, the spring acts again past the meeting
-  m.particles().set_velocity(0, V(1, 0));
-  m.particles().set_velocity(1, V(-1, 0));
-  m.particles().set_position(0, V(-0.25, 0));
-  m.particles().set_position(1, V(0.25, 0));
+  m.set_velocity(0, V(1, 0));
+  m.set_velocity(1, V(-1, 0));
+  m.set_position(0, V(-0.25, 0));
+  m.set_position(1, V(0.25, 0));
   for (int n = 0; n < 10000; ++n) {
     m.step();
     REQUIRE(all_finite(m.particles().x));
@@ -150,7 +150,7 @@ TEST_CASE("degenerate: nail at exactly zero slip has zero force, tiny slips give
   CHECK(m.stable_dt() == doctest::Approx(2.0 / std::sqrt(2.0 * k / 0.1)).epsilon(1e-12));
   for (const double s : {1e-6, 1e-12, 1e-150, 1e-300, 0.0}) {
     CAPTURE(s);
-    m.particles().set_position(1, V(0.3 + s, 0.7 - s));
+    m.set_position(1, V(0.3 + s, 0.7 - s));
     m.evaluate_forces();
     REQUIRE(all_finite(m.particles().f));
     // force on j: -k s (vector), exact for a linear law; below ~1e-154 the slip's squared

@@ -92,9 +92,8 @@ std::vector<std::pair<edem::index_t, V>> build_random(M& m, std::uint64_t seed,
         m.template add<angular_spring>({id(i - 1, j), id(i, j), id(i + 1, j)},
                                        {r.uniform(5.0, 20.0)});
     }
-  auto& p = m.particles();
-  for (edem::index_t i = 0; i < p.size(); ++i)
-    p.set_velocity(i, V(r.uniform(-spec.speed, spec.speed), r.uniform(-spec.speed, spec.speed)));
+  for (edem::index_t i = 0; i < m.particles().size(); ++i)
+    m.set_velocity(i, V(r.uniform(-spec.speed, spec.speed), r.uniform(-spec.speed, spec.speed)));
   if (spec.fix_left)
     for (int j = 0; j < ny; ++j) m.fix(id(0, j));
   std::vector<std::pair<edem::index_t, V>> loads;
@@ -157,7 +156,7 @@ TEST_CASE("property: random damped lattices, energy in = stored + dissipated wit
     const auto loads = build_random(m, seed, {.fix_left = true, .loads = true, .speed = 0.2});
     m.set_dt(0.1 * m.stable_dt());
     const double dt = m.dt();
-    auto& p = m.particles();
+    const auto& p = m.particles();
     const std::size_t n = p.v.size();
     std::vector<double> v_before(n);
     // E_{1/2} after the first step

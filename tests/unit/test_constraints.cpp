@@ -20,7 +20,7 @@ TEST_CASE("constraints: free fall under gravity is exact for the leapfrog scheme
   free_model m(dt);
   const auto p = m.add_particle(V(0, 10), 3.0);
   m.set_gravity(V(0, g));
-  m.particles().set_velocity(p, V(0, v0 - g * dt / 2));
+  m.set_velocity(p, V(0, v0 - g * dt / 2));
   for (int n = 1; n <= 200; ++n) {
     m.step();
     const double t = n * dt;

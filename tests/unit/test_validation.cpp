@@ -160,8 +160,8 @@ TEST_CASE("a blown-up state stops the run naming step and particle") {
   const auto b = m.add_particle(V(1, 0), 1.0);
   m.add<normal>({a, b}, {100.0});
   m.fix(a);
-  m.particles().v[2] = 1.0;  // b moves
-  m.allow_unstable_dt();     // dt = 0.5 s, 7x the limit: amplitude grows ~ 23x per step
+  m.set_velocity(b, V(1, 0));  // b moves
+  m.allow_unstable_dt();       // dt = 0.5 s, 7x the limit: amplitude grows ~ 23x per step
   try {
     m.run(100000);
     FAIL("no exception");

@@ -188,15 +188,6 @@ std::vector<S> member_stations(const frame_member_spec<S>& spec, const vec<S, 2>
   return merged;
 }
 
-/// Adds dm [kg] to particle i (reused end particles receive the member's tributary mass).
-template <class Model, class S>
-void add_particle_mass(Model& m, index_t i, S dm) {
-  auto& p = m.particles();
-  const auto k = static_cast<std::size_t>(i);
-  p.mass[k] += dm;
-  p.inv_mass[k] = S(1) / p.mass[k];
-}
-
 }  // namespace detail
 
 /// Builds a frame member into model `m` (any edem::model<S, 2, ...> whose spring list
@@ -308,7 +299,7 @@ frame_member<typename Model::scalar> add_frame_member(
     const S mass = rho_A * (left + right) / S(2);
     const index_t reuse = k == 0 ? spec.start_node : (k + 1 == n_nodes ? spec.end_node : no_node);
     if (reuse != no_node) {
-      detail::add_particle_mass(m, reuse, mass);
+      m.add_mass(reuse, mass);  // a reused end particle gets the tributary mass
       out.nodes[k] = reuse;
     } else {
       const vec<S, 2> pos =

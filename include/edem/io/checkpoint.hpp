@@ -54,6 +54,7 @@
 /// fingerprint includes the compiler's type names (typeid), so a file from another compiler
 /// ABI is refused as "another model".
 
+#include "../model/model_access.hpp"
 #include "../version.hpp"
 #include "atomic_file.hpp"
 
@@ -718,7 +719,7 @@ std::string restore_checkpoint(Model& m, std::string_view bytes,
   // step after the restore does not recompute derived data; undo its side effects if it
   // throws (e.g. an unstable dt), so the model is left as it was
   {
-    auto& pm = m.particles();
+    auto& pm = edem::detail::model_access::particles(m);
     const auto f_before = pm.f;
     const auto damping_before = pm.damping;
     const auto stores_before = m.stores();
@@ -727,13 +728,13 @@ std::string restore_checkpoint(Model& m, std::string_view bytes,
     } catch (...) {
       pm.f = f_before;
       pm.damping = damping_before;
-      m.stores() = stores_before;
+      edem::detail::model_access::stores(m) = stores_before;
       throw;
     }
   }
 
   // ----- commit (nothing below throws but restore_clock, checked above: time is finite)
-  auto& pm = m.particles();
+  auto& pm = edem::detail::model_access::particles(m);
   pm.x = std::move(x);
   pm.v = std::move(v);
   pm.f = std::move(f);
@@ -741,7 +742,7 @@ std::string restore_checkpoint(Model& m, std::string_view bytes,
   [&]<std::size_t... I>(std::index_sequence<I...>) {
     (
         [&] {
-          auto& st = std::get<I>(m.stores());
+          auto& st = std::get<I>(edem::detail::model_access::stores(m));
           auto& in = std::get<I>(stores);
           st.state = std::move(in.state);
           st.broken = std::move(in.broken);

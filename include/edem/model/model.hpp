@@ -22,6 +22,7 @@
 #include "events.hpp"
 #include "fracture.hpp"
 #include "loads.hpp"
+#include "model_access.hpp"
 #include "nonfinite.hpp"
 #include "particles.hpp"
 #include "spring_store.hpp"
@@ -108,7 +109,7 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
                   "edem::model::add: this spring type is not in the model's spring list");
     check_nodes<Spring>(nodes);
     m_dirty = true;
-    return springs<Spring>().add(nodes, reference, params);
+    return std::get<store_index<Spring>>(m_stores).add(nodes, reference, params);
   }
 
   /// Fracture link: when spring k_a of type SpringA or spring k_b of type SpringB breaks,
@@ -206,19 +207,55 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
   /// Opt out of the stable-time-step check (for experiments with the scheme itself).
   void allow_unstable_dt(bool allow = true) { m_allow_unstable_dt = allow; }
 
+  // ----- state -------------------------------------------------------------------------
+  // The particle arrays and spring stores are read through the const accessors below and
+  // changed only here (and by the step), so the derived data prepare() builds stays in
+  // step with them (docs/architecture.md section 2).
+
+  /// Position [m] of particle i: the geometry the next step (or a spring added later)
+  /// starts from. The reference of prescribed motion, x0, stays as it was.
+  void set_position(index_t i, const vector& position) {
+    check_particle(i, "particle index");
+    detail::require(detail::is_finite(position), "particle position [m]", position,
+                    "finite coordinates");
+    m_particles.set_position(i, position);
+  }
+  /// Velocity [m/s] of particle i (central difference: the half-step velocity v(n-1/2)).
+  void set_velocity(index_t i, const vector& velocity) {
+    check_particle(i, "particle index");
+    detail::require(detail::is_finite(velocity), "particle velocity [m/s]", velocity,
+                    "finite components");
+    m_particles.set_velocity(i, velocity);
+  }
+  /// Mass [kg] of particle i. The damping coefficients and the stable dt depend on the
+  /// masses: the next step (or prepare()) rebuilds them.
+  void set_mass(index_t i, S mass) {
+    check_particle(i, "particle index");
+    detail::require_positive("particle mass [kg]", mass);
+    store_mass(static_cast<std::size_t>(i), mass);
+  }
+  /// Adds dm [kg] to the mass of particle i (e.g. a tributary mass); the result must stay
+  /// positive. Rebuilds like set_mass.
+  void add_mass(index_t i, S dm) {
+    check_particle(i, "particle index");
+    detail::require_finite("added particle mass [kg]", dm);
+    const auto k = static_cast<std::size_t>(i);
+    const S mass = m_particles.mass[k] + dm;
+    detail::require_positive("particle mass after adding " + detail::show(dm) + " kg [kg]",
+                             mass);
+    store_mass(k, mass);
+  }
+  /// Marks the derived data (damping coefficients, stable-dt check, assembly data) stale,
+  /// for callers that changed state through detail::model_access.
+  void invalidate() { m_dirty = true; }
+
   // ----- access -----------------------------------------------------------------------
 
-  particles_type& particles() { return m_particles; }
   const particles_type& particles() const { return m_particles; }
-  template <class Spring>
-  store_type<Spring>& springs() {
-    return std::get<store_index<Spring>>(m_stores);
-  }
   template <class Spring>
   const store_type<Spring>& springs() const {
     return std::get<store_index<Spring>>(m_stores);
   }
-  stores_type& stores() { return m_stores; }
   const stores_type& stores() const { return m_stores; }
 
   [[nodiscard]] S dt() const { return m_dt; }
@@ -348,11 +385,6 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
   /// the stable-dt check: std::domain_error, assembly data, the loads' order); after
   /// add_load only the loads are re-sorted. For the dt error up front, or before a restore.
   void prepare() {
-    if (!m_dirty) {  // springs added to a store directly (springs<S>().add) count too
-      std::size_t total = 0;
-      detail::for_each_store(m_stores, [&](const auto& st) { total += st.size(); });
-      m_dirty = total != m_spring_total;
-    }
     if (m_dirty)
       rebuild();
     else if (m_loads.dirty())
@@ -363,6 +395,13 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
   static constexpr std::size_t default_parallel_min_springs = 8192;
 
  private:
+  friend struct detail::model_access;
+
+  void store_mass(std::size_t k, S mass) {
+    m_particles.mass[k] = mass;
+    m_particles.inv_mass[k] = S(1) / mass;
+    m_dirty = true;
+  }
   void check_particle(index_t i, const char* what) const {
     detail::check_particle(i, m_particles.size(), what);
   }

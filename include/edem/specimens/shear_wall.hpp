@@ -594,13 +594,8 @@ class basic_shear_wall {
       }
     }
     if (p.top_mass > 0) {
-      auto& pt = m_model.particles();
       const S share = p.top_mass / static_cast<S>(m_beam.nodes.size());
-      for (const index_t i : m_beam.nodes) {
-        const auto k = static_cast<std::size_t>(i);
-        pt.mass[k] += share;
-        pt.inv_mass[k] = S(1) / pt.mass[k];
-      }
+      for (const index_t i : m_beam.nodes) m_model.add_mass(i, share);
     }
 
     m_stable_dt = m_model.stable_dt();
