@@ -40,6 +40,14 @@ bool mentions(const std::string& message, const std::string& part) {
   return message.find(part) != std::string::npos;
 }
 
+/// The number that follows `name` in the message (messages write numbers as their
+/// shortest round-trip text, detail/format.hpp); NaN if `name` is not there.
+double number_after(const std::string& message, const std::string& name) {
+  const auto at = message.find(name);
+  if (at == std::string::npos) return std::numeric_limits<double>::quiet_NaN();
+  return std::stod(message.substr(at + name.size()));
+}
+
 struct polyline_input {
   std::vector<double> d;  // m
   std::vector<double> p;  // N
@@ -459,8 +467,8 @@ TEST_CASE("characteristic values: clear errors") {
     const std::vector<double> pc{0.0, 1000.0, 5000.0, 10000.0, 9000.0};
     REQUIRE_THROWS_AS((void)edem::evaluate_wall(dc, pc, o), std::domain_error);
     const auto m = message_of<std::domain_error>([&] { (void)edem::evaluate_wall(dc, pc, o); });
-    CHECK(mentions(m, "s1 = 400000"));
-    CHECK(mentions(m, "s2 = 476190.47"));
+    CHECK(number_after(m, "s1 = ") == doctest::Approx(400000.0).epsilon(1e-12));
+    CHECK(number_after(m, "s2 = ") == doctest::Approx(5000.0 / 0.0105).epsilon(1e-12));
   }
   SUBCASE("a straight line has no knee, even when rounding makes s1 a hair above s2") {
     const std::vector<double> dl{0.0, 0.01, 0.02, 0.05}, pl{0.0, 1000.0, 2000.0, 5000.0};

@@ -72,15 +72,14 @@
 /// Field names follow the guideline's symbols (Pmax, Py, Ds, ...) rather than snake_case, so a
 /// report reads like the guideline.
 
+#include "../detail/format.hpp"
 #include "envelope.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <iomanip>
 #include <optional>
 #include <span>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -190,12 +189,6 @@ struct characteristic_values {
 
 namespace detail::wall_evaluation_impl {
 
-inline std::string number(double v) {
-  std::ostringstream os;
-  os << std::setprecision(10) << v;
-  return os.str();
-}
-
 [[noreturn]] inline void fail_argument(const std::string& message) {
   throw std::invalid_argument("edem::evaluate_wall: " + message);
 }
@@ -206,7 +199,7 @@ inline std::string number(double v) {
 
 inline void require_positive_option(const char* name, double value) {
   if (!(std::isfinite(value) && value > 0.0)) {
-    fail_argument(std::string("options.") + name + " = " + number(value) +
+    fail_argument(std::string("options.") + name + " = " + show(value) +
                   ": expected a finite value > 0");
   }
 }
@@ -219,18 +212,18 @@ inline void validate_options(const wall_evaluation_options& o) {
   require_positive_option("specific_angle", o.specific_angle);
   require_positive_option("base_shear_per_length", o.base_shear_per_length);
   if (o.specific_angle > o.ultimate_angle) {
-    fail_argument("options.specific_angle = " + number(o.specific_angle) +
-                  " rad: expected at most options.ultimate_angle = " + number(o.ultimate_angle) +
+    fail_argument("options.specific_angle = " + show(o.specific_angle) +
+                  " rad: expected at most options.ultimate_angle = " + show(o.ultimate_angle) +
                   " rad (the curve is evaluated up to that limit)");
   }
   const double limit = o.ultimate_angle * o.height;
   const double ratio_base = o.base_shear_per_length * o.length;
   if (!(std::isfinite(limit) && limit > 0.0)) {
-    fail_argument("options.ultimate_angle * options.height = " + number(limit) +
+    fail_argument("options.ultimate_angle * options.height = " + show(limit) +
                   " m: expected a finite value > 0");
   }
   if (!(std::isfinite(ratio_base) && ratio_base > 0.0)) {
-    fail_argument("options.base_shear_per_length * options.length = " + number(ratio_base) +
+    fail_argument("options.base_shear_per_length * options.length = " + show(ratio_base) +
                   " N: expected a finite value > 0");
   }
 }
@@ -246,22 +239,22 @@ inline void validate_curve(std::span<const double> d, std::span<const double> p)
   }
   for (std::size_t i = 0; i < d.size(); ++i) {
     if (!std::isfinite(d[i])) {
-      fail_argument("displacement[" + std::to_string(i) + "] = " + number(d[i]) +
+      fail_argument("displacement[" + std::to_string(i) + "] = " + show(d[i]) +
                     ": expected a finite value (m)");
     }
     if (!std::isfinite(p[i])) {
-      fail_argument("load[" + std::to_string(i) + "] = " + number(p[i]) +
+      fail_argument("load[" + std::to_string(i) + "] = " + show(p[i]) +
                     ": expected a finite value (N)");
     }
   }
   if (d[0] < 0.0) {
-    fail_argument("displacement[0] = " + number(d[0]) +
+    fail_argument("displacement[0] = " + show(d[0]) +
                   " m: expected >= 0 (evaluate the negative side through edem::negative_side)");
   }
   for (std::size_t i = 1; i < d.size(); ++i) {
     if (d[i] < d[i - 1]) {
-      fail_argument("displacement[" + std::to_string(i) + "] = " + number(d[i]) +
-                    " m < displacement[" + std::to_string(i - 1) + "] = " + number(d[i - 1]) +
+      fail_argument("displacement[" + std::to_string(i) + "] = " + show(d[i]) +
+                    " m < displacement[" + std::to_string(i - 1) + "] = " + show(d[i - 1]) +
                     " m: expected a non-decreasing displacement (pass a cyclic or noisy record "
                     "through edem::monotonic_envelope first)");
     }
@@ -356,7 +349,7 @@ inline double area_to(const polyline& c, double upper) {
 
 inline void require_finite_result(const char* name, double v) {
   if (!std::isfinite(v)) {
-    fail_domain(std::string(name) + " = " + number(v) +
+    fail_domain(std::string(name) + " = " + show(v) +
                 ": not finite (the input's magnitudes overflow the evaluation)");
   }
 }
@@ -374,7 +367,7 @@ inline void require_finite_result(const char* name, double v) {
                                                          std::span<const double> load,
                                                          const wall_evaluation_options& options) {
   namespace impl = detail::wall_evaluation_impl;
-  using impl::number;
+  using detail::show;
   impl::validate_options(options);
   impl::validate_curve(displacement, load);
 
@@ -394,13 +387,13 @@ inline void require_finite_result(const char* name, double v) {
   r.Pmax = c.y[peak];
   r.d_Pmax = c.x[peak];
   if (!(r.Pmax > 0.0)) {
-    impl::fail_domain("Pmax = " + number(r.Pmax) + " N (up to the ultimate angle limit " +
-                      number(d_limit) +
+    impl::fail_domain("Pmax = " + show(r.Pmax) + " N (up to the ultimate angle limit " +
+                      show(d_limit) +
                       " m): expected a positive peak; the curve never rises above zero load");
   }
   if (!(std::abs(load[0]) < 0.1 * r.Pmax)) {
-    impl::fail_domain("load[0] = " + number(load[0]) + " N: expected |load[0]| < 0.1 Pmax = " +
-                      number(0.1 * r.Pmax) + " N (the curve must start near zero load)");
+    impl::fail_domain("load[0] = " + show(load[0]) + " N: expected |load[0]| < 0.1 Pmax = " +
+                      show(0.1 * r.Pmax) + " N (the curve must start near zero load)");
   }
 
   // ---- Lines I, II, III
@@ -415,21 +408,21 @@ inline void require_finite_result(const char* name, double v) {
   const double s2 = (P09 - P04) / (r.d_09 - r.d_04);  // N/m
   if (!(std::isfinite(s1) && s1 > 0.0)) {
     impl::fail_domain(
-        "line I slope = " + number(s1) + " N/m (0.1 Pmax at " + number(r.d_01) +
-        " m, 0.4 Pmax at " + number(r.d_04) +
+        "line I slope = " + show(s1) + " N/m (0.1 Pmax at " + show(r.d_01) + " m, 0.4 Pmax at " +
+        show(r.d_04) +
         " m): expected a finite positive slope (the two points coincide, or the slope overflows)");
   }
   if (!(std::isfinite(s2) && s2 > 0.0)) {
     impl::fail_domain(
-        "line II slope = " + number(s2) + " N/m (0.4 Pmax at " + number(r.d_04) +
-        " m, 0.9 Pmax at " + number(r.d_09) +
+        "line II slope = " + show(s2) + " N/m (0.4 Pmax at " + show(r.d_04) + " m, 0.9 Pmax at " +
+        show(r.d_09) +
         " m): expected a finite positive slope (the two points coincide, or the slope overflows)");
   }
   if (!(s1 - s2 > 1e-9 * s1)) {
-    impl::fail_domain("line I slope s1 = " + number(s1) +
+    impl::fail_domain("line I slope s1 = " + show(s1) +
                       " N/m is not steeper than line II "
                       "slope s2 = " +
-                      number(s2) +
+                      show(s2) +
                       " N/m: expected s1 > s2; the curve has no yield knee (straight or "
                       "concave-up start), Py is undefined");
   }
@@ -452,8 +445,8 @@ inline void require_finite_result(const char* name, double v) {
   r.d_I_III = (c3 - P01 + s1 * r.d_01) / (s1 - s2);
   double Py = c3 + s2 * r.d_I_III;
   if (!(std::isfinite(Py) && Py > 0.0 && Py <= r.Pmax * (1.0 + 1e-9))) {
-    impl::fail_domain("Py = " + number(Py) + " N (lines I and III meet at " + number(r.d_I_III) +
-                      " m): expected 0 < Py <= Pmax = " + number(r.Pmax) +
+    impl::fail_domain("Py = " + show(Py) + " N (lines I and III meet at " + show(r.d_I_III) +
+                      " m): expected 0 < Py <= Pmax = " + show(r.Pmax) +
                       " N; the yield point is off the curve");
   }
   Py = std::min(Py, r.Pmax);  // rounding only (checked above)
@@ -461,7 +454,7 @@ inline void require_finite_result(const char* name, double v) {
   r.dy = impl::rise_to(c, peak, Py);
   r.K = r.Py / r.dy;
   if (!(std::isfinite(r.K) && r.K > 0.0)) {
-    impl::fail_domain("K = Py / dy = " + number(r.Py) + " N / " + number(r.dy) +
+    impl::fail_domain("K = Py / dy = " + show(r.Py) + " N / " + show(r.dy) +
                       " m: expected a finite positive stiffness");
   }
 
@@ -493,21 +486,21 @@ inline void require_finite_result(const char* name, double v) {
   r.area = impl::area_to(c, r.du);
   impl::require_finite_result("S (area under the curve to du)", r.area);
   if (!(r.area > 0.0)) {
-    impl::fail_domain("S = " + number(r.area) + " J (area under the curve from 0 to du = " +
-                      number(r.du) + " m): expected > 0");
+    impl::fail_domain("S = " + show(r.area) + " J (area under the curve from 0 to du = " +
+                      show(r.du) + " m): expected > 0");
   }
   const double elastic = 2.0 * r.area / r.K;  // m^2
   const double disc = r.du * r.du - elastic;  // m^2
   if (!(std::isfinite(disc) && disc >= 0.0)) {
-    impl::fail_domain("du^2 - 2 S / K = " + number(r.du * r.du) + " - " + number(elastic) +
-                      " m^2 = " + number(disc) +
+    impl::fail_domain("du^2 - 2 S / K = " + show(r.du * r.du) + " - " + show(elastic) +
+                      " m^2 = " + show(disc) +
                       " m^2: expected >= 0; the curve holds more area up to du than the elastic "
                       "triangle of slope K, no equal-area bilinear exists");
   }
   r.Pu = 2.0 * r.area / (r.du + std::sqrt(disc));
   r.dv = r.Pu / r.K;
   if (!(std::isfinite(r.Pu) && r.Pu > 0.0 && std::isfinite(r.dv) && r.dv > 0.0)) {
-    impl::fail_domain("Pu = " + number(r.Pu) + " N, dv = " + number(r.dv) +
+    impl::fail_domain("Pu = " + show(r.Pu) + " N, dv = " + show(r.dv) +
                       " m: expected finite positive values");
   }
   r.mu = std::max(1.0, r.du / r.dv);  // >= 1 in exact arithmetic since dv <= du
@@ -521,9 +514,9 @@ inline void require_finite_result(const char* name, double v) {
   r.P_1_120 = impl::load_at(c, H / 120.0);
   const std::optional<double> p_specific = impl::load_at(c, options.specific_angle * H);
   if (!p_specific) {
-    impl::fail_domain("specific angle " + number(options.specific_angle) + " rad (displacement " +
-                      number(options.specific_angle * H) +
-                      " m) is not reached: the curve ends at " + number(c.x[n - 1]) + " m");
+    impl::fail_domain("specific angle " + show(options.specific_angle) + " rad (displacement " +
+                      show(options.specific_angle * H) + " m) is not reached: the curve ends at " +
+                      show(c.x[n - 1]) + " m");
   }
   r.P_specific = *p_specific;
 
@@ -609,9 +602,9 @@ inline void require_finite_result(const char* name, double v) {
   std::vector<double> displacement(angle.size());
   for (std::size_t i = 0; i < angle.size(); ++i) {
     if (!std::isfinite(angle[i])) {
-      detail::wall_evaluation_impl::fail_argument(
-          "angle[" + std::to_string(i) + "] = " + detail::wall_evaluation_impl::number(angle[i]) +
-          ": expected a finite value (rad)");
+      detail::wall_evaluation_impl::fail_argument("angle[" + std::to_string(i) +
+                                                  "] = " + detail::show(angle[i]) +
+                                                  ": expected a finite value (rad)");
     }
     displacement[i] = angle[i] * options.height;
   }

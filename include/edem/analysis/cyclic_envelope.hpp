@@ -105,8 +105,7 @@ inline curve side(std::span<const double> d, std::span<const double> P, double s
   detail::envelope_impl::validate(displacement, load, "first_cycle_envelope");
   if (!(o.repeat_tolerance >= 0.0 && o.repeat_tolerance < 1.0))
     throw std::invalid_argument("edem::first_cycle_envelope: repeat_tolerance = " +
-                                detail::envelope_impl::number(o.repeat_tolerance) +
-                                ": expected a value in [0, 1)");
+                                detail::show(o.repeat_tolerance) + ": expected a value in [0, 1)");
   cyclic_envelope e;
   e.positive = detail::cyclic_envelope_impl::side(displacement, load, 1.0, o.repeat_tolerance,
                                                   e.first_cycles_positive);
@@ -162,9 +161,8 @@ struct cyclic_characteristic_values {
                                 " samples and work " + std::to_string(work.size()) +
                                 ": expected the same non-zero length");
   if (!(std::isfinite(t0) && std::isfinite(t1) && t0 <= t1))
-    throw std::invalid_argument("edem::work_between: interval [" +
-                                detail::envelope_impl::number(t0) + ", " +
-                                detail::envelope_impl::number(t1) + "]: expected finite t0 <= t1");
+    throw std::invalid_argument("edem::work_between: interval [" + detail::show(t0) + ", " +
+                                detail::show(t1) + "]: expected finite t0 <= t1");
   const auto at = [&](double t) {
     if (t <= time.front()) return work.front();
     if (t >= time.back()) return work.back();

@@ -17,11 +17,11 @@
 ///
 /// Standard library only. The functions are unit-agnostic; edem passes m and N.
 
+#include "../detail/format.hpp"
+
 #include <cmath>
 #include <cstddef>
-#include <iomanip>
 #include <span>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,12 +35,6 @@ struct curve {
 };
 
 namespace detail::envelope_impl {
-
-inline std::string number(double v) {
-  std::ostringstream os;
-  os << std::setprecision(10) << v;
-  return os.str();
-}
 
 /// Same length, non-empty, all finite; throws std::invalid_argument naming the culprit.
 inline void validate(std::span<const double> displacement, std::span<const double> load,
@@ -57,10 +51,10 @@ inline void validate(std::span<const double> displacement, std::span<const doubl
   for (std::size_t i = 0; i < displacement.size(); ++i) {
     if (!std::isfinite(displacement[i])) {
       throw std::invalid_argument(where + "displacement[" + std::to_string(i) +
-                                  "] = " + number(displacement[i]) + ": expected a finite value");
+                                  "] = " + show(displacement[i]) + ": expected a finite value");
     }
     if (!std::isfinite(load[i])) {
-      throw std::invalid_argument(where + "load[" + std::to_string(i) + "] = " + number(load[i]) +
+      throw std::invalid_argument(where + "load[" + std::to_string(i) + "] = " + show(load[i]) +
                                   ": expected a finite value");
     }
   }

@@ -34,6 +34,7 @@
 ///
 /// Uses std::thread: link Threads::Threads (CMake) where the platform needs it.
 
+#include "../detail/format.hpp"
 #include "../detail/require.hpp"
 #include "../io/atomic_file.hpp"
 
@@ -69,9 +70,7 @@ namespace edem::ensemble {
 /// numbers; "" for NaN (a missing value in CSV); infinities as "inf" / "-inf".
 [[nodiscard]] inline std::string number_text(double v) {
   if (std::isnan(v)) return {};
-  std::array<char, 40> s{};
-  const auto r = std::to_chars(s.data(), s.data() + s.size(), v);
-  return std::string(s.data(), r.ptr);
+  return edem::detail::format_double(v);
 }
 
 namespace detail {

@@ -5,12 +5,13 @@
 /// edem works in SI units throughout (m, kg, s, N, rad). The scalar type is a template
 /// parameter everywhere: nothing below assumes `double`.
 
+#include "../detail/format.hpp"
+
 #include <Eigen/Core>
 
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <sstream>
 #include <string>
 
 namespace edem {
@@ -28,19 +29,8 @@ inline constexpr S pi_v = static_cast<S>(3.141592653589793238462643383279502884L
 
 namespace detail {
 
-/// Formats a value for an error message with enough digits to be recognised.
-template <class T>
-std::string show(const T& value) {
-  std::ostringstream os;
-  os.precision(std::numeric_limits<double>::max_digits10);
-  if constexpr (std::is_floating_point_v<T>) {
-    os << static_cast<long double>(value);
-  } else {
-    os << value;
-  }
-  return os.str();
-}
-
+/// A vector for a message: "(x, y)", each coordinate as show() writes a number
+/// (detail/format.hpp).
 template <class S, int D>
 std::string show(const vec<S, D>& v) {
   std::string out = "(";
