@@ -221,7 +221,11 @@ void BM_kernel_joint(benchmark::State& state) {
       }
     }
   std::uniform_real_distribution<double> offset(-amplitude, amplitude);
-  for (auto& x : m.particles().x) x += offset(rng);
+  for (edem::index_t i = 0; i < m.particles().size(); ++i) {
+    const double dx = offset(rng);
+    const double dy = offset(rng);
+    m.set_position(i, m.particles().position(i) + edem::vec<double, 2>(dx, dy));
+  }
   time_kernel<M, Spring>(state, m);
 }
 
@@ -232,7 +236,7 @@ void BM_integrate(benchmark::State& state) {
   std::size_t springs = 0;
   auto m = make_lattice<S>(o, springs);
   m.step();
-  auto& p = m.particles();
+  auto& p = edem::detail::model_access::particles(m);  // the integrator on its own
   for (auto _ : state) {
     edem::central_difference::after_forces<true>(p, S(0.002));
     benchmark::DoNotOptimize(p.x.data());

@@ -64,7 +64,11 @@ void build(nail_model<Nail>& m, int n) {
     }
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> offset(-0.006, 0.006);
-  for (auto& x : m.particles().x) x += offset(rng);
+  for (edem::index_t i = 0; i < m.particles().size(); ++i) {
+    const double dx = offset(rng);  // drawn x first, then y
+    const double dy = offset(rng);
+    m.set_position(i, m.particles().position(i) + edem::vec<double, 2>(dx, dy));
+  }
 }
 
 template <class Nail>

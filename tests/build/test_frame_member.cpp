@@ -184,7 +184,7 @@ TEST_CASE("frame member: bad input is rejected with the value named, nothing add
   bad = ok;
   bad.moe = -7.5e9;
   expect_error<std::invalid_argument>([&] { edem::build::add_frame_member(m, bad); },
-                                      {"MOE", "-7500000000"});
+                                      {"MOE", "-7.5e+09"});
   bad = ok;
   bad.density = 0;
   expect_error<std::invalid_argument>([&] { edem::build::add_frame_member(m, bad); },
@@ -227,7 +227,7 @@ TEST_CASE("frame member: bad input is rejected with the value named, nothing add
   bad = ok;
   bad.kb = -1e-5;
   expect_error<std::invalid_argument>([&] { edem::build::add_frame_member(m, bad); },
-                                      {"kb", "-1.0000000000000001e-05"});
+                                      {"kb", "-1e-05"});
   bad = ok;
   bad.start_node = 3;
   expect_error<std::invalid_argument>([&] { edem::build::add_frame_member(m, bad); },

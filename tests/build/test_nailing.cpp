@@ -125,7 +125,7 @@ TEST_CASE("nailing: a linear CN50 nail pulls with k s (k = P1/D1 = 1.25e6 N/m)")
   REQUIRE(n.size() == 1);
   // move the panel particle by d; the frame particle (and everything else) stays
   const V d(1e-4, -2e-4);
-  m.particles().set_position(n[0].panel_node, at[0] + d);
+  m.set_position(n[0].panel_node, at[0] + d);
   m.evaluate_forces();
   const V f = m.particles().force(n[0].frame_node);
   CHECK(f[0] == doctest::Approx(k_cn50 * d[0]).epsilon(1e-9));  // 125 N
@@ -143,7 +143,7 @@ TEST_CASE("nailing: bad positions are rejected with the position named, nothing 
       [&] {
         edem::build::add_nails<nail_spring>(m, {V(0.1, 0), V(0.05, 0)}, {k_cn50}, sheet, sill);
       },
-      {"nail position", "(0.050000000000000003, 0)", "frame members", "the nearest is (0",
+      {"nail position", "(0.05, 0)", "frame members", "the nearest is (0",
        "`through`"});
   expect_error<std::invalid_argument>(
       [&] {
@@ -155,7 +155,7 @@ TEST_CASE("nailing: bad positions are rejected with the position named, nothing 
         edem::build::add_nails<nail_spring>(m, {V(0.1, 0), V(0.3, 0), V(0.1, 0)}, {k_cn50}, sheet,
                                             sill);
       },
-      {"nail position", "(0.10000000000000001, 0)", "repeats position 0"});
+      {"nail position", "(0.1, 0)", "repeats position 0"});
   expect_error<std::invalid_argument>(
       [&] { edem::build::add_nails<nail_spring>(m, at, {-k_cn50}, sheet, sill); },
       {"stiffness", "-1250000"});

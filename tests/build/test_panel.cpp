@@ -44,12 +44,11 @@ double total_mass(const panel_model& m) {
 /// Moves every particle by u = eps x (homogeneous strain, no rotation) and returns the
 /// springs' energy [J].
 double energy_at_strain(panel_model& m, double exx, double eyy, double gxy) {
-  auto& p = m.particles();
+  const auto& p = m.particles();
   for (edem::index_t i = 0; i < p.size(); ++i) {
     const auto o = p.offset(i);
     const double x = p.x0[o], y = p.x0[o + 1];
-    p.x[o] = x + exx * x + gxy / 2 * y;
-    p.x[o + 1] = y + gxy / 2 * x + eyy * y;
+    m.set_position(i, {x + exx * x + gxy / 2 * y, y + gxy / 2 * x + eyy * y});
   }
   return m.spring_energy();
 }
@@ -246,7 +245,7 @@ TEST_CASE("panel: bad input is rejected with the value named, nothing added") {
   bad = ok;
   bad.through = {V(0.35, 0.1)};
   expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); },
-                                      {"through point", "(0.34999", "inside the panel"});
+                                      {"through point", "(0.35, 0.1)", "inside the panel"});
   bad = plywood(0.2, 0.05, 0.2);  // one 0.2 x 0.05 cell: a/b = 4
   expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); },
                                       {"aspect ratio", "= 4", "sqrt(3)"});
@@ -258,7 +257,7 @@ TEST_CASE("panel: bad input is rejected with the value named, nothing added") {
   bad.modulus_x = 0.4e9;  // below the square lattice's minimum G
   bad.modulus_y = 3e9;
   expect_error<std::invalid_argument>([&] { edem::build::add_panel(m, bad); },
-                                      {"modulus_x", "= 400000000", "lattice minimum 4999999"});
+                                      {"modulus_x", "= 4e+08", "lattice minimum 4999999"});
   CHECK(m.particles().size() == 0);
   CHECK(m.springs<normal>().size() == 0);
 }

@@ -27,8 +27,8 @@ two_stores make(double bar_stretch, double joint_stretch) {
   const auto c = m.add_particle({2.0, 0.0}, 1.0);
   m.add<bar>({a, b}, {100.0});
   m.add<joint>({b, c}, edem::paper::cn50<double>());
-  m.particles().set_position(b, {1.0 + bar_stretch, 0.0});
-  m.particles().set_position(c, {2.0 + bar_stretch + joint_stretch, 0.0});
+  m.set_position(b, {1.0 + bar_stretch, 0.0});
+  m.set_position(c, {2.0 + bar_stretch + joint_stretch, 0.0});
   return m;
 }
 
@@ -58,7 +58,7 @@ TEST_CASE("testing::kernel_pass: a spring breaking in a pass is counted") {
   auto m = make(0.0, 10e-3);
   m.evaluate_forces();
   CHECK(edem::testing::kernel_pass<joint>(m) == 0u);
-  m.particles().set_position(2, {2.0 + 26e-3, 0.0});  // past D3 = 25 mm
+  m.set_position(2, {2.0 + 26e-3, 0.0});  // past D3 = 25 mm
   CHECK(edem::testing::kernel_pass<joint>(m) == 1u);
   CHECK(edem::testing::kernel_pass<joint>(m) == 1u);  // broken once: no second record
 }

@@ -37,6 +37,7 @@
 /// Google Benchmark.
 
 #include "../model/events.hpp"
+#include "../model/model_access.hpp"
 
 #include <chrono>
 #include <cstddef>
@@ -72,8 +73,8 @@ std::size_t spring_count(const Model& m) {
 /// number of fractures recorded in the store so far (store.newly_broken).
 template <class Spring, class Model>
 std::size_t kernel_pass(Model& m) {
-  auto& store = m.template springs<Spring>();
-  store.template accumulate<false>(m.particles(), 0, store.size());
+  auto& store = detail::model_access::springs<Spring>(m);  // the kernel on its own
+  store.template accumulate<false>(detail::model_access::particles(m), 0, store.size());
   return store.newly_broken.size();
 }
 
