@@ -125,4 +125,3 @@ inline foschi_nail::params<double> cn50_foschi(double d_fail = 0.025) {
   const double k0 = 750.0 / 0.6e-3, k1 = (1750.0 - 750.0) / (15.0e-3 - 0.6e-3);
   return {750.0 - k1 * 0.6e-3, k0, k1, 15.0e-3, d_fail, 1250.0};
 }
-

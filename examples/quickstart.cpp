@@ -31,8 +31,8 @@ int main() {
 
   std::printf("stable dt %.3g s, using %.3g s\n", m.stable_dt(), m.dt());
   // 0.5 s of simulated time: long enough to settle; a progress line every 25 000 steps
-  edem::progress_printer progress(std::cout, {.total_steps = 100000, .every_steps = 25000,
-                                              .label = "quickstart"});
+  edem::progress_printer progress(
+      std::cout, {.total_steps = 100000, .every_steps = 25000, .label = "quickstart"});
   m.run(100000, progress);
   const double mid = -m.particles().position(n / 2)[1];
   const double theory = P * length * length * length / (48 * E * I);

@@ -143,8 +143,7 @@ TEST_CASE("nailing: bad positions are rejected with the position named, nothing 
       [&] {
         edem::build::add_nails<nail_spring>(m, {V(0.1, 0), V(0.05, 0)}, {k_cn50}, sheet, sill);
       },
-      {"nail position", "(0.05, 0)", "frame members", "the nearest is (0",
-       "`through`"});
+      {"nail position", "(0.05, 0)", "frame members", "the nearest is (0", "`through`"});
   expect_error<std::invalid_argument>(
       [&] {
         edem::build::add_nails<nail_spring>(m, {V(0.1, 0), V(0.11, 0)}, {k_cn50}, sheet, sill);

@@ -241,8 +241,7 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
     detail::require_finite("added particle mass [kg]", dm);
     const auto k = static_cast<std::size_t>(i);
     const S mass = m_particles.mass[k] + dm;
-    detail::require_positive("particle mass after adding " + detail::show(dm) + " kg [kg]",
-                             mass);
+    detail::require_positive("particle mass after adding " + detail::show(dm) + " kg [kg]", mass);
     store_mass(k, mass);
   }
   /// Marks the derived data (damping coefficients, stable-dt check, assembly data) stale,

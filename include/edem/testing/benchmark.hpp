@@ -48,10 +48,10 @@ namespace edem::testing {
 
 /// A timing of `passes` kernel passes or steps over `springs` springs.
 struct timing {
-  std::size_t springs = 0;    ///< springs per pass (the store's, or the model's for a step)
-  std::uint64_t passes = 0;   ///< timed passes or steps
-  double seconds = 0;         ///< s, wall-clock time of all of them
-  std::size_t broken = 0;     ///< fractures recorded while timing (0 for a valid figure)
+  std::size_t springs = 0;   ///< springs per pass (the store's, or the model's for a step)
+  std::uint64_t passes = 0;  ///< timed passes or steps
+  double seconds = 0;        ///< s, wall-clock time of all of them
+  std::size_t broken = 0;    ///< fractures recorded while timing (0 for a valid figure)
 
   /// ns per spring per pass.
   [[nodiscard]] double ns_per_spring() const {
