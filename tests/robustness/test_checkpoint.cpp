@@ -189,7 +189,7 @@ TEST_CASE("checkpoint: a checkpoint of another model is refused, the model uncha
   shear_wall d(damped);
   edem_test::expect_error<io::checkpoint_error>([&] { io::restore_checkpoint(d.model(), bytes); },
                                                 {"fingerprint"});
-  // same springs, other supports or loads (model::describe_setup)
+  // same springs, other supports or loads (detail::model_access::describe_setup)
   shear_wall e(fast_wall());
   e.model().add_roller(0, 1, -1.0, edem::roller_side::above_min);  // one more support
   edem_test::expect_error<io::checkpoint_error>([&] { io::restore_checkpoint(e.model(), bytes); },

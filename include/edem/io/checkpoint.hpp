@@ -518,9 +518,9 @@ struct store_state {
 /// type and dimension, the model type (damping policy, integrator, spring list), dt, the
 /// damping parameters, particle count, masses and initial positions, and per store its
 /// size, arity, type and the nodes, rest geometry and law parameters of every spring; the
-/// supports, loads and gravity (model::describe_setup). Time functions (prescribed motions,
-/// load factors, the ground acceleration) are code: only their presence is covered, so
-/// rebuilding them identically is the caller's part.
+/// supports, loads and gravity (edem::detail::model_access::describe_setup). Time functions
+/// (prescribed motions, load factors, the ground acceleration) are code: only their presence is
+/// covered, so rebuilding them identically is the caller's part.
 template <class Model>
 std::uint64_t model_fingerprint(const Model& m) {
   using S = typename Model::scalar;
@@ -535,7 +535,7 @@ std::uint64_t model_fingerprint(const Model& m) {
   const auto& p = m.particles();
   ckpt_detail::put_vector(buf, p.mass);
   ckpt_detail::put_vector(buf, p.x0);
-  m.describe_setup([&](char kind, auto i, int k, S value) {
+  edem::detail::model_access::describe_setup(m, [&](char kind, auto i, int k, S value) {
     ckpt_detail::put_leaf(buf, static_cast<std::uint8_t>(kind));
     ckpt_detail::put_leaf(buf, static_cast<std::int64_t>(i));
     ckpt_detail::put_leaf(buf, static_cast<std::int32_t>(k));
@@ -565,7 +565,7 @@ std::string checkpoint_bytes(const Model& m, std::string_view user = {}) {
   using S = typename Model::scalar;
   namespace cd = ckpt_detail;
   std::string payload;
-  const auto c = m.clock();
+  const auto c = edem::detail::model_access::clock(m);
   cd::put_le<std::uint64_t>(payload, c.step);
   cd::put_leaf(payload, c.time);
   cd::put_le<std::uint64_t>(payload, static_cast<std::uint64_t>(c.broken));
@@ -669,7 +669,7 @@ std::string restore_checkpoint(Model& m, std::string_view bytes,
 
   // ----- parse everything into temporaries
   cd::reader r(payload, source);
-  typename Model::clock_state c;
+  edem::detail::model_access::clock_state<S> c;
   c.step = r.get<std::uint64_t>("step");
   r.get_leaf(c.time, "time");
   using std::isfinite;
@@ -753,7 +753,7 @@ std::string restore_checkpoint(Model& m, std::string_view bytes,
         ...);
   }
   (std::make_index_sequence<std::tuple_size_v<std::decay_t<decltype(m.stores())>>>{});
-  m.restore_clock(c);
+  edem::detail::model_access::restore_clock(m, c);
   return user;
 }
 

@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Input checks of the model's building API: particle, coordinate and spring indices.
+/// Input checks of the model's building API: particle, coordinate and spring indices, and
+/// the stable-time-step check.
 
 #include "../detail/require.hpp"
 #include "../math/vector.hpp"
 
+#include <array>
 #include <cstddef>
+#include <stdexcept>
 #include <string>
+#include <tuple>
 
 namespace edem::detail {
 
@@ -33,6 +37,24 @@ void check_nodes(const Nodes& nodes, index_t n) {
 /// Index k of one of n springs of a store.
 inline void check_index(std::size_t k, std::size_t n, const char* what) {
   detail::require(k < n, what, k, "an index in [0, " + std::to_string(n) + ")");
+}
+
+/// The current positions of a spring's nodes (its rest geometry when it is added).
+template <class Particles, class Nodes>
+auto node_positions(const Particles& p, const Nodes& nodes) {
+  std::array<decltype(p.position(nodes[0])), std::tuple_size_v<Nodes>> x;
+  for (std::size_t a = 0; a < nodes.size(); ++a) x[a] = p.position(nodes[a]);
+  return x;
+}
+
+/// dt [s] within the stable limit 2/omega_max [s] (model::stable_dt), else std::domain_error.
+template <class S>
+void check_stable_dt(S dt, S limit) {
+  if (dt <= limit) return;
+  throw std::domain_error("time step dt = " + detail::show(dt) +
+                          " s exceeds the stable limit 2/omega_max = " + detail::show(limit) +
+                          " s (Gershgorin bound on the highest frequency); reduce dt, "
+                          "or call allow_unstable_dt() to step anyway");
 }
 
 }  // namespace edem::detail

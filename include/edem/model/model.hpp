@@ -96,7 +96,7 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
                   const typename store_type<Spring>::params_type& params) {
     check_nodes<Spring>(nodes);
     using K = typename Spring::kinematics;
-    const auto ref = K::template reference_from<S, D>(gather_initial<Spring>(nodes));
+    const auto ref = K::template reference_from<S, D>(detail::node_positions(m_particles, nodes));
     return add<Spring>(nodes, params, ref);
   }
 
@@ -263,36 +263,6 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
   [[nodiscard]] std::size_t broken_count() const { return m_broken; }
   [[nodiscard]] const damping_params& damping() const { return m_damping; }
 
-  /// The supports and loads as numbers, for fingerprints (io/checkpoint.hpp): calls
-  /// put(kind, particle, coordinate, value) per constraint_set::describe, then
-  /// load_set::describe. Time functions are code: only their presence shows.
-  template <class Put>
-  void describe_setup(Put&& put) const {
-    m_constraints.describe(put);
-    m_loads.describe(put);
-  }
-
-  /// The clock and fracture count, for checkpoint/restart (io/checkpoint.hpp): with the
-  /// particle arrays and the stores' state, broken and force arrays, the whole mutable state.
-  struct clock_state {
-    std::uint64_t step = 0;
-    S time = S(0);
-    std::size_t broken = 0;
-  };
-  [[nodiscard]] clock_state clock() const { return {m_step, m_time, m_broken}; }
-  void restore_clock(const clock_state& c) {
-    detail::require_finite("restored time [s]", c.time);
-    m_step = c.step;
-    m_time = c.time;
-    m_broken = c.broken;
-  }
-
-  /// Upper bound on the highest natural circular frequency [rad/s] by Gershgorin's theorem
-  /// on M^-1 K, K assembled from each spring's largest stiffness at the current geometry.
-  /// Rows and columns of fixed and prescribed coordinates are left out (not unknowns).
-  /// Only the material stiffness enters: the geometric stiffness of prestressed springs
-  /// (P/L for axial, M d2theta/dx2 for angular) is left out, which is negligible at timber
-
   /// Upper bound on the highest natural circular frequency [rad/s] by Gershgorin's theorem
   /// on M^-1 K of the free coordinates (stiffness.hpp; docs/method.md section 2.4). Only the
   /// material stiffness enters: a strongly prestressed model can exceed the estimate.
@@ -409,12 +379,6 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
   void check_nodes(const typename store_type<Spring>::nodes_type& nodes) const {
     detail::check_nodes(nodes, m_particles.size());
   }
-  template <class Spring>
-  auto gather_initial(const typename store_type<Spring>::nodes_type& nodes) const {
-    std::array<vector, store_type<Spring>::n_nodes> x;
-    for (std::size_t a = 0; a < nodes.size(); ++a) x[a] = m_particles.position(nodes[a]);
-    return x;
-  }
 
   /// Threads for this model's parallel phases: m_threads when the model is large enough
   /// to pay for a fork and a barrier, else 1. Either way the results are the same.
@@ -435,13 +399,7 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
     detail::for_each_store(m_stores, [&](const auto& st) { m_spring_total += st.size(); });
     m_assembler.prepare(m_particles.mass.size(), m_threads, active_threads(), m_stores,
                         m_spring_total);
-    const S limit = stable_dt();
-    if (!(m_dt <= limit) && !m_allow_unstable_dt) {
-      throw std::domain_error("time step dt = " + detail::show(m_dt) +
-                              " s exceeds the stable limit 2/omega_max = " + detail::show(limit) +
-                              " s (Gershgorin bound on the highest frequency); reduce dt, "
-                              "or call allow_unstable_dt() to step anyway");
-    }
+    if (!m_allow_unstable_dt) detail::check_stable_dt(m_dt, stable_dt());
     m_dirty = false;
     if constexpr (Integrator::forces_at_end) compute_forces(m_time);
   }
