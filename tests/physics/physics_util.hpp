@@ -50,13 +50,6 @@ inline std::vector<std::size_t> free_dofs(std::size_t n_dofs,
   return out;
 }
 
-/// Tangent stiffness K = -df/dx on the given coordinates, by central finite differences of
-/// `evaluate_forces()` with step `h` [m]. External loads are constant in x and cancel.
-///
-/// Accuracy (for the linear laws used here): the truncation error of a central difference
-/// is h^2/6 f''' ~ (h/L)^2/6 relative (f''' of the geometry ~ k/L^2), the rounding error is
-/// ~ eps |x| / h relative (positions are known to eps |x|, divided by the step 2h): with
-/// h = 1e-5 L both are ~ 2e-11, far inside the 1e-9 margins the tests allow.
 /// Sets position coordinate `dof` (particle dof / D, coordinate dof % D) to `value` [m].
 template <class Model>
 void set_position_dof(Model& m, std::size_t dof, typename Model::scalar value) {
@@ -77,6 +70,13 @@ void set_velocity_dof(Model& m, std::size_t dof, typename Model::scalar value) {
   m.set_velocity(i, v);
 }
 
+/// Tangent stiffness K = -df/dx on the given coordinates, by central finite differences of
+/// `evaluate_forces()` with step `h` [m]. External loads are constant in x and cancel.
+///
+/// Accuracy (for the linear laws used here): the truncation error of a central difference
+/// is h^2/6 f''' ~ (h/L)^2/6 relative (f''' of the geometry ~ k/L^2), the rounding error is
+/// ~ eps |x| / h relative (positions are known to eps |x|, divided by the step 2h): with
+/// h = 1e-5 L both are ~ 2e-11, far inside the 1e-9 margins the tests allow.
 template <class Model>
 Eigen::MatrixXd fd_stiffness(Model& m, const std::vector<std::size_t>& dofs, double h) {
   const auto& p = m.particles();
