@@ -12,6 +12,7 @@
 /// constraints, loads, stiffness, damping_coefficients, nonfinite, fracture.
 
 #include "../concepts.hpp"
+#include "../contact/contact_set.hpp"
 #include "../detail/parallel.hpp"
 #include "../detail/require.hpp"
 #include "../detail/type_list.hpp"
@@ -70,6 +71,7 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
   template <class Spring>
   using store_type = spring_store<S, D, typename Spring::kinematics, typename Spring::law>;
   using stores_type = std::tuple<store_type<Springs>...>;
+  using contact_type = detail::contact_set<S, D>;
   template <class Spring>
   static constexpr std::size_t store_index = detail::index_of<Spring, Springs...>();
   /// The most nodes of a spring type: the size of the fracture events' node list.
@@ -173,6 +175,31 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
   }
   [[nodiscard]] bool has_ground_acceleration() const { return m_loads.has_ground_acceleration(); }
 
+  // ----- contact (docs/contact.md) -----------------------------------------------------
+
+  /// Turns contact on: particles with a contact radius that touch, and are not joined by
+  /// an intact spring, interact by the law p; the Verlet list keeps pairs within
+  /// r_i + r_j + skin [m] and is rebuilt when a particle has moved skin/2.
+  void enable_contact(const contact_params<S>& p, S skin) {
+    m_contact.enable(p, skin);
+    m_dirty = true;
+  }
+  /// Contact radius r [m] of particle i (0, the default: no contact).
+  void set_contact_radius(index_t i, S r) {
+    check_particle(i, "contact particle index");
+    m_contact.set_radius(m_particles.mass.size(), i, r);
+    m_dirty = true;
+  }
+  /// A plane the contact particles may not cross (the ground): the side `normal` points
+  /// to is free. Needs enable_contact().
+  void add_contact_plane(const vector& point, const vector& normal, const contact_params<S>& p) {
+    m_contact.add_plane(point, normal, p);
+    m_dirty = true;
+  }
+  const contact_type& contacts() const { return m_contact; }
+  /// Elastic energy [J] stored in the touching contacts (normal and tangential springs).
+  [[nodiscard]] S contact_energy() const { return m_contact.energy(m_particles); }
+
   void set_damping(const damping_params& p) {
     Damping::validate(p);
     m_damping = p;
@@ -266,9 +293,12 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
   /// Upper bound on the highest natural circular frequency [rad/s] by Gershgorin's theorem
   /// on M^-1 K of the free coordinates (stiffness.hpp; docs/method.md section 2.4). Only the
   /// material stiffness enters: a strongly prestressed model can exceed the estimate.
+  /// With linear contact, at least contact_type::omega_estimate (a chain of contacts).
   [[nodiscard]] S omega_max_estimate() const {
-    return detail::omega_max_estimate(m_particles, m_stores,
-                                      m_constraints.constrained_dofs(m_particles.x.size()));
+    return std::max(
+        detail::omega_max_estimate(m_particles, m_stores,
+                                   m_constraints.constrained_dofs(m_particles.x.size())),
+        m_contact.omega_estimate(m_particles));
   }
 
   /// Largest stable central-difference step by the Gershgorin bound: 2 / omega_max [s].
@@ -404,7 +434,7 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
     if constexpr (Integrator::forces_at_end) compute_forces(m_time);
   }
 
-  /// Clears and refills particles.f: springs, body forces, nodal loads (in that order).
+  /// Clears and refills particles.f: springs, contacts, body forces, nodal loads (in order).
   void compute_forces(S t) {
     assemble(t, [](std::size_t, std::size_t) {});
   }
@@ -416,7 +446,9 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
     const bool body = m_loads.has_body_force();
     const vector g = body ? m_loads.body_acceleration(t) : vector::Zero();
     m_loads.evaluate(t);  // user functions: outside the parallel phase
+    m_contact.compute(m_particles, m_stores, m_broken, m_dt, m_threads, m_parallel_min_springs);
     auto finish_block = [&](std::size_t b, std::size_t e) {
+      m_contact.add_to_block(m_particles, b, e);
       m_loads.add_to_block(m_particles, b, e, body, g);
       after_block(b, e);
     };
@@ -440,6 +472,7 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
   detail::load_set<S, D> m_loads;
   detail::finite_check<S, D> m_finite;
   detail::fracture_links<sizeof...(Springs)> m_links;
+  contact_type m_contact;
 };
 
 EDEM_PARALLEL_NAMESPACE_END

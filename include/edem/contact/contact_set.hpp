@@ -1,0 +1,360 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// The contact phase of a model (docs/contact.md): particles with a contact radius that
+/// touch and are not joined by an intact spring push apart by a normal spring-dashpot and
+/// rub by Coulomb friction through a tangential spring with history (Cundall-Strack);
+/// contact planes (the ground) do the same against a particle.
+///
+/// Per step: (1) rebuild the Verlet list when a particle has moved more than skin/2 since
+/// the last build, when a spring has broken (the pair it joined may now touch) or when the
+/// setup changed; histories of pairs that stay in the list carry over. (2) Each listed pair
+/// computes its force from its own data only (in parallel), (3) the pair forces are added to
+/// a per-particle contact force in list order, then the planes' (serially: the result does
+/// not depend on the thread count), and (4) the model adds that force to each block of
+/// particles with the body forces.
+
+#include "../detail/parallel.hpp"
+#include "../detail/require.hpp"
+#include "../model/particles.hpp"
+#include "contact_law.hpp"
+#include "neighbor_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <tuple>
+#include <vector>
+
+namespace edem {
+
+/// A contact plane: the half-space (x - point) . normal >= 0 is free; a particle whose
+/// sphere crosses the plane is pushed back along the normal.
+template <class S, int D>
+struct contact_plane {
+  vec<S, D> point;
+  vec<S, D> normal;  ///< unit, pointing to the free side
+  contact_params<S> params;
+};
+
+namespace detail {
+struct model_access;
+
+EDEM_PARALLEL_NAMESPACE_BEGIN
+template <class S, int D>
+class contact_set {
+ public:
+  using vector = vec<S, D>;
+
+  [[nodiscard]] bool active() const { return m_enabled; }
+
+  void enable(const contact_params<S>& p, S skin) {
+    validate_contact(p);
+    require_non_negative("contact skin [m]", skin);
+    m_params = p;
+    m_zeta = damping_ratio_from_restitution(p.restitution);
+    m_skin = skin;
+    m_enabled = true;
+    m_stale = true;
+  }
+
+  void set_radius(std::size_t n_particles, index_t i, S r) {
+    require_non_negative("contact radius [m]", r);
+    if (m_radius.size() < n_particles) m_radius.resize(n_particles, S(0));
+    m_radius[static_cast<std::size_t>(i)] = r;
+    m_members_stale = true;
+    m_stale = true;
+  }
+
+  void add_plane(const vector& point, const vector& normal, const contact_params<S>& p) {
+    require(is_finite(point), "contact plane point [m]", point, "finite coordinates");
+    require(is_finite(normal) && normal.norm() > S(0), "contact plane normal", normal,
+            "a finite non-zero vector");
+    validate_contact(p);
+    m_planes.push_back({point, normal.normalized(), p});
+    m_plane_zeta.push_back(damping_ratio_from_restitution(p.restitution));
+    m_stale = true;
+  }
+
+  [[nodiscard]] const contact_params<S>& params() const { return m_params; }
+  [[nodiscard]] S skin() const { return m_skin; }
+  [[nodiscard]] const std::vector<contact_plane<S, D>>& planes() const { return m_planes; }
+  /// Contact radius of particle i [m] (0: the particle takes no part in contact).
+  [[nodiscard]] S radius(index_t i) const {
+    const auto k = static_cast<std::size_t>(i);
+    return k < m_radius.size() ? m_radius[k] : S(0);
+  }
+  /// The Verlet list: pairs within r_i + r_j + skin at its last build, sorted by (i, j).
+  [[nodiscard]] const std::vector<contact_pair>& pairs() const { return m_pairs; }
+  /// Tangential spring displacement of listed pair n [m] (D components).
+  [[nodiscard]] vector history(std::size_t n) const {
+    return Eigen::Map<const vector>(m_history.data() + n * D);
+  }
+  /// Force on the second particle of listed pair n [N] at the last step (zero apart).
+  [[nodiscard]] vector pair_force(std::size_t n) const {
+    return Eigen::Map<const vector>(m_pair_force.data() + n * D);
+  }
+  /// Pairs and plane contacts that touched at the last step.
+  [[nodiscard]] std::size_t touching_pairs() const { return m_touching_pairs; }
+  [[nodiscard]] std::size_t touching_planes() const { return m_touching_planes; }
+  /// Verlet list builds so far.
+  [[nodiscard]] std::uint64_t builds() const { return m_builds; }
+
+  /// Highest circular frequency of one linear contact between the lightest contact
+  /// particles, 2 sqrt(kn / m_min) [rad/s] (a chain of contacts); 0 without contact or
+  /// with Hertzian contacts only (their stiffness grows with the overlap).
+  template <class Particles>
+  [[nodiscard]] S omega_estimate(const Particles& p) const {
+    using std::sqrt;
+    if (!m_enabled) return S(0);
+    S k = m_params.normal == contact_normal::linear ? m_params.kn : S(0);
+    for (const auto& pl : m_planes)
+      if (pl.params.normal == contact_normal::linear) k = std::max(k, pl.params.kn);
+    S m_min = std::numeric_limits<S>::infinity();
+    for (std::size_t i = 0; i < m_radius.size() && i < p.mass.size(); ++i)
+      if (m_radius[i] > S(0)) m_min = std::min(m_min, p.mass[i]);
+    if (k == S(0) || !(m_min < std::numeric_limits<S>::infinity())) return S(0);
+    return S(2) * sqrt(k / m_min);
+  }
+
+  /// The whole contact phase of one step: list, pair forces (on `threads` threads when
+  /// there are at least `min_pairs` pairs), planes (see the top).
+  template <class Stores>
+  void compute(const particle_set<S, D>& p, const Stores& stores, std::size_t broken, S dt,
+               int threads, std::size_t min_pairs) {
+    if (!m_enabled) return;
+    const std::size_t n = p.mass.size();
+    if (m_radius.size() < n) {  // particles added since the last radius was set
+      m_radius.resize(n, S(0));
+      m_members_stale = true;
+      m_stale = true;
+    }
+    if (m_stale || broken != m_broken_seen || moved_past_half_skin(p)) build(p, stores, broken);
+    pair_forces(p, dt, m_pairs.size() >= min_pairs ? threads : 1);
+    m_force.assign(n * D, S(0));
+    for (std::size_t q = 0; q < m_pairs.size(); ++q) {
+      const auto i = static_cast<std::size_t>(m_pairs[q][0]);
+      const auto j = static_cast<std::size_t>(m_pairs[q][1]);
+      for (std::size_t k = 0; k < D; ++k) {
+        m_force[j * D + k] += m_pair_force[q * D + k];
+        m_force[i * D + k] -= m_pair_force[q * D + k];
+      }
+    }
+    plane_forces(p, dt);
+  }
+
+  /// Adds the contact forces of particles [b, e) to p.f.
+  void add_to_block(particle_set<S, D>& p, std::size_t b, std::size_t e) const {
+    if (!m_enabled || m_force.empty()) return;
+    for (std::size_t r = b * D; r < e * D; ++r) p.f[r] += m_force[r];
+  }
+
+  /// Elastic energy stored in the contacts [J]: normal and tangential springs of the
+  /// pairs and plane contacts that touch at the positions p.
+  [[nodiscard]] S energy(const particle_set<S, D>& p) const {
+    if (!m_enabled) return S(0);
+    S e = S(0);
+    for (std::size_t q = 0; q < m_pairs.size(); ++q) {
+      const index_t i = m_pairs[q][0], j = m_pairs[q][1];
+      const S delta = radius(i) + radius(j) - (p.position(j) - p.position(i)).norm();
+      if (delta > S(0)) e += contact_energy(m_params, delta, history(q));
+    }
+    for (std::size_t a = 0; a < m_planes.size(); ++a)
+      for (const index_t i : m_members) {
+        const S delta = plane_overlap(m_planes[a], p, i);
+        if (delta > S(0)) e += contact_energy(m_planes[a].params, delta, plane_history(a, i));
+      }
+    return e;
+  }
+
+ private:
+  friend struct edem::detail::model_access;
+
+  static S contact_energy(const contact_params<S>& c, S delta, const vector& xi) {
+    const S kt = c.tangential_stiffness_ratio * normal_force(c, S(0), S(1), delta, S(0)).stiffness;
+    return normal_energy(c, delta) + kt * xi.squaredNorm() / S(2);
+  }
+  S plane_overlap(const contact_plane<S, D>& pl, const particle_set<S, D>& p, index_t i) const {
+    return radius(i) - (p.position(i) - pl.point).dot(pl.normal);
+  }
+  vector plane_history(std::size_t a, index_t i) const {
+    return Eigen::Map<const vector>(m_plane_history.data() +
+                                    (a * m_radius.size() + static_cast<std::size_t>(i)) * D);
+  }
+
+  bool moved_past_half_skin(const particle_set<S, D>& p) const {
+    const S limit = m_skin * m_skin / S(4);
+    for (const index_t i : m_members) {
+      S d2 = S(0);
+      for (std::size_t k = 0; k < D; ++k) {
+        const std::size_t r = static_cast<std::size_t>(i) * D + k;
+        const S d = p.x[r] - m_x_built[r];
+        d2 += d * d;
+      }
+      if (d2 > limit) return true;
+    }
+    return false;
+  }
+
+  template <class Stores>
+  void build(const particle_set<S, D>& p, const Stores& stores, std::size_t broken) {
+    if (m_members_stale) {
+      m_members.clear();
+      for (std::size_t i = 0; i < m_radius.size(); ++i)
+        if (m_radius[i] > S(0)) m_members.push_back(static_cast<index_t>(i));
+      m_members_stale = false;
+    }
+    // plane histories are per particle: a change in the particle or plane count (setup,
+    // not the step) starts them from zero
+    if (m_plane_history.size() != m_planes.size() * m_radius.size() * D)
+      m_plane_history.assign(m_planes.size() * m_radius.size() * D, S(0));
+    // pairs joined by an intact spring of any type do not touch
+    m_joined.clear();
+    std::apply(
+        [&](const auto&... st) {
+          (
+              [&](const auto& s) {
+                for (std::size_t k = 0; k < s.size(); ++k) {
+                  if (s.broken[k]) continue;
+                  const auto& nd = s.nodes[k];
+                  for (std::size_t a = 0; a < nd.size(); ++a)
+                    for (std::size_t b = a + 1; b < nd.size(); ++b)
+                      m_joined.push_back(key(nd[a], nd[b]));
+                }
+              }(st),
+              ...);
+        },
+        stores);
+    std::sort(m_joined.begin(), m_joined.end());
+    m_joined.erase(std::unique(m_joined.begin(), m_joined.end()), m_joined.end());
+    const auto joined = [&](index_t i, index_t j) {
+      return std::binary_search(m_joined.begin(), m_joined.end(), key(i, j));
+    };
+    m_new_pairs.clear();
+    m_grid.build(p.x, m_radius, m_members, m_skin, joined, m_new_pairs);
+    // carry the histories of pairs still listed (both lists sorted by (i, j))
+    m_new_history.assign(m_new_pairs.size() * D, S(0));
+    std::size_t old = 0;
+    for (std::size_t q = 0; q < m_new_pairs.size(); ++q) {
+      while (old < m_pairs.size() && m_pairs[old] < m_new_pairs[q]) ++old;
+      if (old < m_pairs.size() && m_pairs[old] == m_new_pairs[q])
+        for (std::size_t k = 0; k < D; ++k) m_new_history[q * D + k] = m_history[old * D + k];
+    }
+    m_pairs.swap(m_new_pairs);
+    m_history.swap(m_new_history);
+    m_pair_force.assign(m_pairs.size() * D, S(0));
+    m_x_built = p.x;
+    m_broken_seen = broken;
+    m_stale = false;
+    ++m_builds;
+  }
+
+  static std::uint64_t key(index_t a, index_t b) {
+    const auto lo = static_cast<std::uint64_t>(std::min(a, b));
+    const auto hi = static_cast<std::uint64_t>(std::max(a, b));
+    return (lo << 32) | hi;
+  }
+
+  /// Force on the particle of a contact [N] from the normal n (from the other body to
+  /// it), overlap delta, relative velocity u (of it against the other) and its tangential
+  /// history xi, updated in place (Cundall-Strack; docs/contact.md section 2).
+  static vector contact_force(const contact_params<S>& c, S zeta, S m_eff, S delta, const vector& n,
+                              const vector& u, S dt, S* xi_data) {
+    using std::sqrt;
+    Eigen::Map<vector> xi(xi_data);
+    const S un = u.dot(n);
+    const auto nr = normal_force(c, zeta, m_eff, delta, un);
+    const vector ut = u - un * n;
+    // keep the spring in the tangent plane as the contact turns, with its length
+    const S len = xi.norm();
+    xi -= xi.dot(n) * n;
+    const S len_now = xi.norm();
+    if (len_now > S(0)) xi *= len / len_now;
+    xi += ut * dt;
+    const S kt = c.tangential_stiffness_ratio * nr.stiffness;
+    const S ct = c.tangential_damping_ratio * nr.damping;
+    vector ft = -kt * xi - ct * ut;
+    const S limit = c.friction * std::max(nr.force, S(0));
+    const S ft_len = ft.norm();
+    if (ft_len > limit) {  // sliding: the force on the cone, the spring at its length
+      ft *= ft_len > S(0) ? limit / ft_len : S(0);
+      if (kt > S(0)) xi = -(ft + ct * ut) / kt;
+    }
+    return nr.force * n + ft;
+  }
+
+  void pair_forces(const particle_set<S, D>& p, S dt, int threads) {
+    const auto count = static_cast<std::ptrdiff_t>(m_pairs.size());
+    std::size_t touching = 0;
+    const int team = threads;
+    EDEM_OMP(omp parallel for num_threads(team) schedule(static) reduction(+ : touching))
+    for (std::ptrdiff_t s = 0; s < count; ++s) {
+      const auto q = static_cast<std::size_t>(s);
+      const index_t i = m_pairs[q][0], j = m_pairs[q][1];
+      const vector d = p.position(j) - p.position(i);
+      const S dist = d.norm();
+      const S delta = radius(i) + radius(j) - dist;
+      Eigen::Map<vector> out(m_pair_force.data() + q * D);
+      if (!(delta > S(0)) || dist == S(0)) {
+        out.setZero();
+        Eigen::Map<vector>(m_history.data() + q * D).setZero();
+        continue;
+      }
+      ++touching;
+      const auto ii = static_cast<std::size_t>(i), jj = static_cast<std::size_t>(j);
+      const S m_eff = p.mass[ii] * p.mass[jj] / (p.mass[ii] + p.mass[jj]);
+      out = contact_force(m_params, m_zeta, m_eff, delta, vector(d / dist),
+                          vector(p.velocity(j) - p.velocity(i)), dt, m_history.data() + q * D);
+    }
+    m_touching_pairs = touching;
+  }
+
+  void plane_forces(const particle_set<S, D>& p, S dt) {
+    std::size_t touching = 0;
+    const std::size_t n = m_radius.size();
+    for (std::size_t a = 0; a < m_planes.size(); ++a) {
+      const auto& pl = m_planes[a];
+      for (const index_t i : m_members) {
+        const auto ii = static_cast<std::size_t>(i);
+        S* xi = m_plane_history.data() + (a * n + ii) * D;
+        const S delta = plane_overlap(pl, p, i);
+        if (!(delta > S(0))) {
+          Eigen::Map<vector>(xi).setZero();
+          continue;
+        }
+        ++touching;
+        const vector f = contact_force(pl.params, m_plane_zeta[a], p.mass[ii], delta, pl.normal,
+                                       p.velocity(i), dt, xi);
+        for (std::size_t k = 0; k < D; ++k) m_force[ii * D + k] += f[static_cast<int>(k)];
+      }
+    }
+    m_touching_planes = touching;
+  }
+
+  bool m_enabled = false;
+  bool m_stale = true;          ///< rebuild the list at the next step
+  bool m_members_stale = true;  ///< a radius changed
+  contact_params<S> m_params{};
+  S m_zeta{};
+  S m_skin{};
+  std::vector<S> m_radius;
+  std::vector<index_t> m_members;  ///< particles with a radius > 0, ascending
+  std::vector<contact_plane<S, D>> m_planes;
+  std::vector<S> m_plane_zeta;
+  std::vector<S> m_plane_history;  ///< per plane, per particle, D: tangential springs [m]
+  std::vector<contact_pair> m_pairs, m_new_pairs;
+  std::vector<S> m_history, m_new_history;  ///< per pair, D: tangential springs [m]
+  std::vector<S> m_pair_force;              ///< per pair, D: force on the second particle [N]
+  std::vector<S> m_force;                   ///< per particle, D: contact force [N]
+  std::vector<S> m_x_built;                 ///< positions at the last build
+  std::vector<std::uint64_t> m_joined;      ///< pairs joined by an intact spring
+  std::size_t m_broken_seen = 0;
+  std::size_t m_touching_pairs = 0, m_touching_planes = 0;
+  std::uint64_t m_builds = 0;
+  neighbor_grid<S, D> m_grid;
+};
+EDEM_PARALLEL_NAMESPACE_END
+
+}  // namespace detail
+}  // namespace edem
