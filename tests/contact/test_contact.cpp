@@ -16,6 +16,7 @@
 #include "../physics/physics_util.hpp"
 
 #include <edem/edem.hpp>
+#include <edem/io/checkpoint.hpp>
 
 #include <doctest/doctest.h>
 
@@ -385,4 +386,46 @@ TEST_CASE("contact: bad contact input is refused with the value and what was exp
                     "contact particle index = 3: expected an index in [0, 1)");
   CHECK_THROWS_WITH(m.add_contact_plane(vec3::Zero(), vec3::Zero(), contact_law(1.0, 0.5, 0.3)),
                     "contact plane normal = (0, 0, 0): expected a finite non-zero vector");
+}
+
+namespace {
+/// A pile of 27 particles with a breakable chain of three of them across the top (it
+/// breaks as the pile settles), on the ground in a box: contacts, histories and fracture.
+template <class Model>
+void build_checkpoint_pile(Model& m) {
+  using fragile = edem::spring<edem::axial, edem::trilinear>;
+  fill_box(m, 3, 3, 0.01, 0.01, 0.5, 9);
+  const index_t n = m.particles().size();
+  for (index_t k = n - 3; k + 1 < n; ++k)
+    m.template add<fragile>({k, k + 1}, {1e-4, 0.5, 3e-4, 0.8, 6e-4, 0.6});
+  m.set_velocity(n - 1, vec3(0.5, 2.0, 0));  // along the chain: pulls it apart
+}
+}  // namespace
+
+TEST_CASE("contact: checkpoint and resume are bit-identical through contacts") {
+  using fragile = edem::spring<edem::axial, edem::trilinear>;
+  using model = edem::model<double, 3, edem::no_damping, edem::central_difference, fragile>;
+  model straight(1e-4), first(1e-4), resumed(1e-4);
+  for (model* m : {&straight, &first, &resumed}) build_checkpoint_pile(*m);
+  straight.run(5000);
+  first.run(2000);
+  REQUIRE(first.contacts().touching_pairs() > 0);
+  const std::string bytes = edem::io::checkpoint_bytes(first);
+  edem::io::restore_checkpoint(resumed, bytes);
+  resumed.run(3000);
+  CHECK(straight.broken_count() > 0);
+  CHECK(resumed.broken_count() == straight.broken_count());
+  CHECK(resumed.contacts().builds() == straight.contacts().builds());
+  CHECK(resumed.contacts().pairs() == straight.contacts().pairs());
+  CHECK(resumed.particles().x == straight.particles().x);
+  CHECK(resumed.particles().v == straight.particles().v);
+  CHECK(edem::io::checkpoint_bytes(resumed) == edem::io::checkpoint_bytes(straight));
+
+  // another contact setup is another model: refused, the model unchanged
+  model other(1e-4);
+  build_checkpoint_pile(other);
+  other.set_contact_radius(0, 0.011);
+  const std::string before = edem::io::checkpoint_bytes(other);
+  CHECK_THROWS_AS(edem::io::restore_checkpoint(other, bytes), edem::io::checkpoint_error);
+  CHECK(edem::io::checkpoint_bytes(other) == before);
 }

@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -39,7 +40,6 @@ struct contact_plane {
 };
 
 namespace detail {
-struct model_access;
 
 EDEM_PARALLEL_NAMESPACE_BEGIN
 template <class S, int D>
@@ -168,8 +168,102 @@ class contact_set {
     return e;
   }
 
+  /// The setup as numbers, for fingerprints: put(kind, particle, coordinate, value) with
+  /// 'C' (the law and skin), 'r' (each radius > 0) and 'P' (each plane: point, normal, law).
+  template <class Put>
+  void describe(Put& put) const {
+    if (!m_enabled) return;
+    describe_law(put, m_params);
+    put('C', index_t(-1), 5, m_skin);
+    for (std::size_t i = 0; i < m_radius.size(); ++i)
+      if (m_radius[i] > S(0)) put('r', static_cast<index_t>(i), 0, m_radius[i]);
+    for (std::size_t a = 0; a < m_planes.size(); ++a) {
+      for (int k = 0; k < D; ++k) put('P', static_cast<index_t>(a), k, m_planes[a].point[k]);
+      for (int k = 0; k < D; ++k) put('P', static_cast<index_t>(a), D + k, m_planes[a].normal[k]);
+      describe_law(put, m_planes[a].params);
+    }
+  }
+
+  /// The mutable state a checkpoint saves: the Verlet list with its histories, the plane
+  /// histories, the positions of the last build, the fracture count it saw and the build
+  /// count. Everything else is setup (describe) or recomputed by every step.
+  struct saved_state {
+    std::vector<index_t> pairs;  ///< 2 per listed pair
+    std::vector<S> history;      ///< D per listed pair [m]
+    std::vector<S> plane_history;
+    std::vector<S> x_built;
+    std::uint64_t broken_seen = 0;
+    std::uint64_t builds = 0;
+    std::uint8_t stale = 1;
+  };
+  [[nodiscard]] saved_state save() const {
+    saved_state s;
+    for (const auto& q : m_pairs) s.pairs.insert(s.pairs.end(), q.begin(), q.end());
+    s.history = m_history;
+    s.plane_history = m_plane_history;
+    s.x_built = m_x_built;
+    s.broken_seen = m_broken_seen;
+    s.builds = m_builds;
+    s.stale = m_stale ? 1 : 0;
+    return s;
+  }
+  /// Checks a saved state against this setup (n particles); throws std::invalid_argument
+  /// naming the field. Nothing is changed.
+  void check(const saved_state& s, std::size_t n) const {
+    const std::size_t pairs = s.pairs.size() / 2;
+    require(s.pairs.size() % 2 == 0, "contact pair entries", s.pairs.size(), "an even count");
+    require(s.history.size() == pairs * D, "contact histories", s.history.size(),
+            std::to_string(pairs * D) + " (D per pair)");
+    for (std::size_t q = 0; q < pairs; ++q) {
+      const index_t i = s.pairs[2 * q], j = s.pairs[2 * q + 1];
+      require(i >= 0 && j > i && static_cast<std::size_t>(j) < n, "contact pair", j,
+              "0 <= i < j < " + std::to_string(n));
+      require(q == 0 || std::array<index_t, 2>{s.pairs[2 * q - 2], s.pairs[2 * q - 1]} <
+                            std::array<index_t, 2>{i, j},
+              "contact pair order at entry", q, "pairs sorted by (i, j), none twice");
+    }
+    require(s.stale <= 1, "contact stale flag", static_cast<int>(s.stale), "0 or 1");
+    if (s.stale) return;  // the next step rebuilds everything from the positions
+    require(s.plane_history.size() == m_planes.size() * n * D, "contact plane histories",
+            s.plane_history.size(), std::to_string(m_planes.size() * n * D));
+    require(s.x_built.size() == n * D, "contact build positions", s.x_built.size(),
+            std::to_string(n * D));
+    for (const S v : s.history) require_finite("contact history [m]", v);
+    for (const S v : s.plane_history) require_finite("contact plane history [m]", v);
+    for (const S v : s.x_built) require_finite("contact build position [m]", v);
+  }
+  /// Restores a state that passed check() (n particles).
+  void restore(saved_state s, std::size_t n) {
+    m_pairs.resize(s.pairs.size() / 2);
+    for (std::size_t q = 0; q < m_pairs.size(); ++q)
+      m_pairs[q] = {s.pairs[2 * q], s.pairs[2 * q + 1]};
+    m_history = std::move(s.history);
+    m_plane_history = std::move(s.plane_history);
+    m_x_built = std::move(s.x_built);
+    m_broken_seen = static_cast<std::size_t>(s.broken_seen);
+    m_builds = s.builds;
+    m_stale = s.stale != 0;
+    m_pair_force.assign(m_pairs.size() * D, S(0));
+    m_radius.resize(std::max(m_radius.size(), n), S(0));
+    rebuild_members();
+  }
+
  private:
-  friend struct edem::detail::model_access;
+  template <class Put>
+  static void describe_law(Put& put, const contact_params<S>& c) {
+    put('C', index_t(-1), 0, static_cast<S>(c.normal == contact_normal::hertz ? 1 : 0));
+    put('C', index_t(-1), 1, c.kn);
+    put('C', index_t(-1), 2, c.restitution);
+    put('C', index_t(-1), 3, c.friction);
+    put('C', index_t(-1), 4, c.tangential_stiffness_ratio);
+    put('C', index_t(-1), 6, c.tangential_damping_ratio);
+  }
+  void rebuild_members() {
+    m_members.clear();
+    for (std::size_t i = 0; i < m_radius.size(); ++i)
+      if (m_radius[i] > S(0)) m_members.push_back(static_cast<index_t>(i));
+    m_members_stale = false;
+  }
 
   static S contact_energy(const contact_params<S>& c, S delta, const vector& xi) {
     const S kt = c.tangential_stiffness_ratio * normal_force(c, S(0), S(1), delta, S(0)).stiffness;
@@ -199,12 +293,7 @@ class contact_set {
 
   template <class Stores>
   void build(const particle_set<S, D>& p, const Stores& stores, std::size_t broken) {
-    if (m_members_stale) {
-      m_members.clear();
-      for (std::size_t i = 0; i < m_radius.size(); ++i)
-        if (m_radius[i] > S(0)) m_members.push_back(static_cast<index_t>(i));
-      m_members_stale = false;
-    }
+    if (m_members_stale) rebuild_members();
     // plane histories are per particle: a change in the particle or plane count (setup,
     // not the step) starts them from zero
     if (m_plane_history.size() != m_planes.size() * m_radius.size() * D)

@@ -10,7 +10,8 @@
 ///
 /// **What is saved.** The clock (step, time, fracture count), the particle arrays x, v, f
 /// and the particle damping coefficients, and per spring store the law history, the broken
-/// flags, the last forces and the spring dashpot coefficients; plus an optional opaque
+/// flags, the last forces and the spring dashpot coefficients; the contact state (Verlet
+/// list, tangential histories, positions of the last build); plus an optional opaque
 /// "user blob" (e.g. how many curve rows an observer has written, its recorded samples).
 /// What is *not* saved is what the user's code builds: topology, masses, x0, parameters,
 /// constraints, loads and prescribed motions (functions of time). A checkpoint is loaded
@@ -33,8 +34,8 @@
 ///     32      8    u64 model fingerprint (model_fingerprint)
 ///     40      8    u64 payload length in bytes
 ///     48      8    u64 FNV-1a 64 checksum of the payload
-///     56      -    payload: clock, particle arrays, stores, user blob (each array with a
-///                  u64 element count in front)
+///     56      -    payload: clock, particle arrays, stores, contact state, user blob
+///                  (each array with a u64 element count in front)
 ///
 /// **Checks on load**, all before the model is touched (a failed load leaves it exactly as
 /// it was): magic, format version, library version (exact: law history layouts may change
@@ -87,7 +88,7 @@ struct checkpoint_error : std::runtime_error {
 
 /// Version of the file layout above; bumped whenever it changes.
 inline constexpr std::uint32_t checkpoint_format_version =
-    3;  ///< 3: law histories without a broken flag
+    4;  ///< 4: the contact state; 3: law histories without a broken flag
 inline constexpr std::array<char, 8> checkpoint_magic = {'E', 'D', 'E', 'M', 'C', 'K', 'P', 'T'};
 inline constexpr std::size_t checkpoint_header_size = 56;
 
@@ -488,6 +489,16 @@ void get_vector(reader& r, std::vector<S>& v, std::size_t expected, const char* 
   for (auto& e : v) r.get_leaf(e, field);
 }
 
+/// Reads a vector whose length the file gives (at most what the payload can hold).
+template <class S>
+void get_counted_vector(reader& r, std::vector<S>& v, const char* field) {
+  const auto n = r.get<std::uint64_t>(field);
+  if (n > r.remaining())
+    r.fail(std::string(field) + ": count " + std::to_string(n) + " exceeds the payload");
+  v.resize(static_cast<std::size_t>(n));
+  for (auto& e : v) r.get_leaf(e, field);
+}
+
 /// A model that ran has finite positions, velocities and forces (model::step throws
 /// otherwise): a checkpoint with a non-finite one is refused rather than loaded.
 template <class S>
@@ -581,6 +592,14 @@ std::string checkpoint_bytes(const Model& m, std::string_view user = {}) {
     cd::put_vector(payload, st.force);
     cd::put_vector(payload, st.dashpot);
   });
+  const auto contact = m.contacts().save();
+  cd::put_vector(payload, contact.pairs);
+  cd::put_vector(payload, contact.history);
+  cd::put_vector(payload, contact.plane_history);
+  cd::put_vector(payload, contact.x_built);
+  cd::put_le<std::uint64_t>(payload, contact.broken_seen);
+  cd::put_le<std::uint64_t>(payload, contact.builds);
+  cd::put_le<std::uint8_t>(payload, contact.stale);
   cd::put_le<std::uint64_t>(payload, user.size());
   payload.append(user.data(), user.size());
 
@@ -709,6 +728,19 @@ std::string restore_checkpoint(Model& m, std::string_view bytes,
         ...);
   }
   (std::make_index_sequence<std::tuple_size_v<std::decay_t<decltype(m.stores())>>>{});
+  typename Model::contact_type::saved_state contact;
+  cd::get_counted_vector(r, contact.pairs, "contact pairs");
+  cd::get_counted_vector(r, contact.history, "contact histories");
+  cd::get_counted_vector(r, contact.plane_history, "contact plane histories");
+  cd::get_counted_vector(r, contact.x_built, "contact build positions");
+  contact.broken_seen = r.get<std::uint64_t>("contact fracture count");
+  contact.builds = r.get<std::uint64_t>("contact list builds");
+  contact.stale = r.get<std::uint8_t>("contact stale flag");
+  try {
+    m.contacts().check(contact, p.mass.size());
+  } catch (const std::invalid_argument& e) {
+    r.fail(e.what());
+  }
   const auto user_size = r.get<std::uint64_t>("user data length");
   if (user_size != r.remaining())
     r.fail("user data length = " + std::to_string(user_size) + " bytes, " +
@@ -753,6 +785,7 @@ std::string restore_checkpoint(Model& m, std::string_view bytes,
         ...);
   }
   (std::make_index_sequence<std::tuple_size_v<std::decay_t<decltype(m.stores())>>>{});
+  edem::detail::model_access::contact(m).restore(std::move(contact), p.mass.size());
   edem::detail::model_access::restore_clock(m, c);
   return user;
 }

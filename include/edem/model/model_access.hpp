@@ -30,8 +30,8 @@ struct model_access {
     return std::get<Model::template store_index<Spring>>(m.m_stores);
   }
 
-  /// The step count, time [s] and fracture count: with the particle arrays and the
-  /// stores' state, broken and force arrays, the whole mutable state of a model.
+  /// The step count, time [s] and fracture count: with the particle arrays, the stores'
+  /// state, broken and force arrays and the contact state, the whole mutable state.
   template <class S>
   struct clock_state {
     std::uint64_t step = 0;
@@ -57,6 +57,13 @@ struct model_access {
   static void describe_setup(const Model& m, Put&& put) {
     m.m_constraints.describe(put);
     m.m_loads.describe(put);
+    m.m_contact.describe(put);
+  }
+
+  /// The contact phase (contact/contact_set.hpp): its state for checkpoints.
+  template <class Model>
+  static auto& contact(Model& m) {
+    return m.m_contact;
   }
 };
 
