@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Fuzz target: the checkpoint loader (io/checkpoint.hpp) on arbitrary bytes, into a small
-// shear wall (all its spring stores, hysteretic law histories).
+// shear wall (all its spring stores, hysteretic law histories, contact: checkpoint_wall.hpp).
 //
 // The checksum would stop almost every mutation at the header, so the first input byte
 // selects a mode: even = the bytes as they are (header checks, length, checksum); odd = the
@@ -10,6 +10,7 @@
 // Contract: load succeeds, leaving a model with finite state that can take a step, or
 // throws checkpoint_error leaving the model byte-for-byte as it was. Never a crash, a hang,
 // a sanitizer report, an allocation from an unchecked count.
+#include "checkpoint_wall.hpp"
 #include "fuzz_common.hpp"
 
 #include <edem/io/checkpoint.hpp>
@@ -18,16 +19,6 @@
 #include <string>
 
 namespace {
-
-edem::specimens::shear_wall_params small_wall() {
-  edem::specimens::shear_wall_params p;
-  p.nail_spacing = 0.45;
-  p.cell = 0.45;
-  p.member_spacing = 0.45;
-  p.height = 0.9;
-  p.rate = 5.0;
-  return p;
-}
 
 void put_u64(std::string& s, std::size_t at, std::uint64_t v) {
   for (int i = 0; i < 8; ++i)
@@ -38,7 +29,9 @@ void put_u64(std::string& s, std::size_t at, std::uint64_t v) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  static edem::specimens::shear_wall wall(small_wall());
+  static edem::specimens::shear_wall wall(edem_fuzz::checkpoint_wall_params());
+  static const bool with_contact = (edem_fuzz::add_checkpoint_contact(wall.model()), true);
+  (void)with_contact;
   static const std::string pristine = edem::io::checkpoint_bytes(wall.model());
   auto& m = wall.model();
   std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);

@@ -3,11 +3,12 @@
 // the fuzz target's small wall, at rest and after 1500 steps (springs broken), each in both
 // input modes (first byte 0: as is; 1: length and checksum recomputed by the target).
 // Rebuild the seeds whenever the checkpoint format or the wall changes:
-//     c++ -std=c++20 -Iinclude -I/usr/include/eigen3 -o /tmp/seeds
+//     c++ -std=c++20 -Iinclude -Ifuzz -I/usr/include/eigen3 -o /tmp/seeds
 //         fuzz/tools/make_checkpoint_seeds.cpp && /tmp/seeds fuzz/corpus/checkpoint
 // (one command, written on two lines)
+#include "checkpoint_wall.hpp"
+
 #include <edem/io/checkpoint.hpp>
-#include <edem/specimens/shear_wall.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -21,13 +22,8 @@ int main(int argc, char** argv) {
   }
   const std::filesystem::path dir = argv[1];
   std::filesystem::create_directories(dir);
-  edem::specimens::shear_wall_params p;  // keep in sync with fuzz_checkpoint.cpp small_wall()
-  p.nail_spacing = 0.45;
-  p.cell = 0.45;
-  p.member_spacing = 0.45;
-  p.height = 0.9;
-  p.rate = 5.0;
-  edem::specimens::shear_wall w(p);
+  edem::specimens::shear_wall w(edem_fuzz::checkpoint_wall_params());
+  edem_fuzz::add_checkpoint_contact(w.model());
   auto write = [&](const char* name, const std::string& bytes) {
     for (const char mode : {'\0', '\1'}) {
       std::ofstream out(dir / (std::string(name) + (mode ? "_fixup" : "_raw")), std::ios::binary);
@@ -37,7 +33,9 @@ int main(int argc, char** argv) {
   };
   write("rest", edem::io::checkpoint_bytes(w.model()));
   w.run({}, {}, 1500);
-  std::printf("after 1500 steps: %zu springs broken\n", w.model().broken_count());
+  std::printf("after 1500 steps: %zu springs broken, %zu listed contact pairs, %zu touching\n",
+              w.model().broken_count(), w.model().contacts().pairs().size(),
+              w.model().contacts().touching_pairs());
   write("run1500", edem::io::checkpoint_bytes(w.model(), "user blob"));
   return 0;
 }

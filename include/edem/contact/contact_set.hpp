@@ -373,11 +373,10 @@ class contact_set {
     return nr.force * n + ft;
   }
 
-  void pair_forces(const particle_set<S, D>& p, S dt, int threads) {
+  void pair_forces(const particle_set<S, D>& p, S dt, [[maybe_unused]] int threads) {
     const auto count = static_cast<std::ptrdiff_t>(m_pairs.size());
     std::size_t touching = 0;
-    const int team = threads;
-    EDEM_OMP(omp parallel for num_threads(team) schedule(static) reduction(+ : touching))
+    EDEM_OMP(omp parallel for num_threads(threads) schedule(static) reduction(+ : touching))
     for (std::ptrdiff_t s = 0; s < count; ++s) {
       const auto q = static_cast<std::size_t>(s);
       const index_t i = m_pairs[q][0], j = m_pairs[q][1];
