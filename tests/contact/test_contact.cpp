@@ -328,6 +328,27 @@ TEST_CASE("contact: an intact spring's nodes do not touch; after fracture they d
   CHECK(m.contact_energy() > 0);
 }
 
+TEST_CASE("contact: pairs overlapping where they were built are excluded on request") {
+  // three particles built overlapping (a joint where member ends meet), a fourth apart
+  for (const bool exclude : {false, true}) {
+    contact_model3 m(1e-5);
+    const index_t a = m.add_particle(vec3(0, 0, 0), 1.0);
+    const index_t b = m.add_particle(vec3(0.01, 0, 0), 1.0);
+    const index_t c = m.add_particle(vec3(0, 0.01, 0), 1.0);
+    const index_t d = m.add_particle(vec3(0.5, 0, 0), 1.0);
+    m.enable_contact(contact_law(1e4, 1.0, 0.0), 0.01, exclude);
+    for (const index_t i : {a, b, c, d}) m.set_contact_radius(i, 0.05);
+    m.set_velocity(d, vec3(-1, 0, 0));  // d arrives later and is not excluded
+    m.step();
+    CAPTURE(exclude);
+    CHECK(m.contacts().touching_pairs() == (exclude ? 0u : 3u));
+    if (!exclude) continue;
+    for (int n = 0; n < 60000 && m.contacts().touching_pairs() == 0; ++n) m.step();
+    CHECK(m.contacts().touching_pairs() > 0);  // d hits b
+    CHECK(m.particles().position(d)[0] < 0.2);
+  }
+}
+
 TEST_CASE("contact: energy is conserved by elastic frictionless contacts (linear, Hertz)") {
   for (const auto normal : {edem::contact_normal::linear, edem::contact_normal::hertz}) {
     contact_model3 m(2e-6);

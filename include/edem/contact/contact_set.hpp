@@ -49,9 +49,10 @@ class contact_set {
 
   [[nodiscard]] bool active() const { return m_enabled; }
 
-  void enable(const contact_params<S>& p, S skin) {
+  void enable(const contact_params<S>& p, S skin, bool exclude_initial_overlaps) {
     validate_contact(p);
     require_non_negative("contact skin [m]", skin);
+    m_exclude_initial = exclude_initial_overlaps;
     m_params = p;
     m_zeta = damping_ratio_from_restitution(p.restitution);
     m_skin = skin;
@@ -175,6 +176,7 @@ class contact_set {
     if (!m_enabled) return;
     describe_law(put, m_params);
     put('C', index_t(-1), 5, m_skin);
+    put('C', index_t(-1), 7, m_exclude_initial ? S(1) : S(0));
     for (std::size_t i = 0; i < m_radius.size(); ++i)
       if (m_radius[i] > S(0)) put('r', static_cast<index_t>(i), 0, m_radius[i]);
     for (std::size_t a = 0; a < m_planes.size(); ++a) {
@@ -318,6 +320,16 @@ class contact_set {
     std::sort(m_joined.begin(), m_joined.end());
     m_joined.erase(std::unique(m_joined.begin(), m_joined.end()), m_joined.end());
     const auto joined = [&](index_t i, index_t j) {
+      if (m_exclude_initial) {  // overlapping where they were built: never in contact
+        S d2 = S(0);
+        for (std::size_t k = 0; k < D; ++k) {
+          const S d =
+              p.x0[static_cast<std::size_t>(j) * D + k] - p.x0[static_cast<std::size_t>(i) * D + k];
+          d2 += d * d;
+        }
+        const S reach = radius(i) + radius(j);
+        if (d2 < reach * reach) return true;
+      }
       return std::binary_search(m_joined.begin(), m_joined.end(), key(i, j));
     };
     m_new_pairs.clear();
@@ -421,8 +433,9 @@ class contact_set {
   }
 
   bool m_enabled = false;
-  bool m_stale = true;          ///< rebuild the list at the next step
-  bool m_members_stale = true;  ///< a radius changed
+  bool m_exclude_initial = false;  ///< pairs overlapping at x0 never touch
+  bool m_stale = true;             ///< rebuild the list at the next step
+  bool m_members_stale = true;     ///< a radius changed
   contact_params<S> m_params{};
   S m_zeta{};
   S m_skin{};

@@ -179,9 +179,11 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
 
   /// Turns contact on: particles with a contact radius that touch, and are not joined by
   /// an intact spring, interact by the law p; the Verlet list keeps pairs within
-  /// r_i + r_j + skin [m] and is rebuilt when a particle has moved skin/2.
-  void enable_contact(const contact_params<S>& p, S skin) {
-    m_contact.enable(p, skin);
+  /// r_i + r_j + skin [m] and is rebuilt when a particle has moved skin/2. With
+  /// `exclude_initial_overlaps`, pairs that overlap at their initial positions x0 (members
+  /// meeting at a joint) never touch, also after the springs between them broke.
+  void enable_contact(const contact_params<S>& p, S skin, bool exclude_initial_overlaps = false) {
+    m_contact.enable(p, skin, exclude_initial_overlaps);
     m_dirty = true;
   }
   /// Contact radius r [m] of particle i (0, the default: no contact).
