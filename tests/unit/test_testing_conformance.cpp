@@ -21,55 +21,17 @@
 
 namespace testing_conformance {
 
-/// A linear law whose energy is twice what its force implies (E = k d^2): the gradient
-/// checks must see it.
-struct wrong_energy {
-  template <class S>
-  struct params {
-    S k;
-  };
-  template <class S>
-  struct state {};
-  static constexpr bool can_break = false;
-  template <class S>
-  static void validate(const params<S>&) {}
-  template <class S>
-  static S initial_stiffness(const params<S>& p) {
-    return p.k;
-  }
-  template <class S>
-  static S max_stiffness(const params<S>& p) {
-    return p.k;
-  }
-  template <class S>
-  static edem::law_response<S> evaluate(const params<S>& p, state<S>&, S d) {
-    return {p.k * d, false};
-  }
+/// edem::linear with twice the energy its force implies (E = k d^2): the gradient checks
+/// must see it.
+struct wrong_energy : edem::linear {
   template <class S>
   static S energy(const params<S>& p, const state<S>&, S d) {
     return p.k * d * d;
   }
 };
 
-/// A law with a force at rest (a preload it should not have).
-struct preloaded {
-  template <class S>
-  struct params {
-    S k;
-  };
-  template <class S>
-  struct state {};
-  static constexpr bool can_break = false;
-  template <class S>
-  static void validate(const params<S>&) {}
-  template <class S>
-  static S initial_stiffness(const params<S>& p) {
-    return p.k;
-  }
-  template <class S>
-  static S max_stiffness(const params<S>& p) {
-    return p.k;
-  }
+/// edem::linear with a force at rest (a preload it should not have).
+struct preloaded : edem::linear {
   template <class S>
   static edem::law_response<S> evaluate(const params<S>& p, state<S>&, S d) {
     return {p.k * d + S(1), false};
