@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace edem_physics {
@@ -39,7 +40,24 @@ class splitmix {
   std::uint64_t m_state;
 };
 
-/// Flat indices (particle * D + k) of the unconstrained coordinates: all except `fixed`.
+/// Flat index of coordinate `k` of particle `i` in a D-dimensional model, i * D + k: the
+/// layout of particles().x, v and f, and what a `dof` is in the helpers below.
+template <int D>
+constexpr std::size_t flat_dof(edem::index_t i, int k) {
+  return static_cast<std::size_t>(D) * static_cast<std::size_t>(i) + static_cast<std::size_t>(k);
+}
+
+/// The particle and the coordinate of flat index `dof` (flat_dof taken apart).
+template <int D>
+constexpr std::pair<edem::index_t, Eigen::Index> split_dof(std::size_t dof) {
+  return {static_cast<edem::index_t>(dof / static_cast<std::size_t>(D)),
+          static_cast<Eigen::Index>(dof % static_cast<std::size_t>(D))};
+}
+
+static_assert(flat_dof<2>(3, 1) == 7 && flat_dof<3>(2, 0) == 6);
+static_assert(split_dof<2>(7) == std::pair<edem::index_t, Eigen::Index>{3, 1});
+
+/// Flat indices of the unconstrained coordinates: all except `fixed`.
 inline std::vector<std::size_t> free_dofs(std::size_t n_dofs,
                                           const std::vector<std::size_t>& fixed) {
   std::vector<std::uint8_t> is_fixed(n_dofs, 0);
@@ -50,23 +68,21 @@ inline std::vector<std::size_t> free_dofs(std::size_t n_dofs,
   return out;
 }
 
-/// Sets position coordinate `dof` (particle dof / D, coordinate dof % D) to `value` [m].
+/// Sets position coordinate `dof` to `value` [m].
 template <class Model>
 void set_position_dof(Model& m, std::size_t dof, typename Model::scalar value) {
-  const std::size_t d = static_cast<std::size_t>(Model::dim);
-  const auto i = static_cast<edem::index_t>(dof / d);
+  const auto [i, k] = split_dof<Model::dim>(dof);
   auto x = m.particles().position(i);
-  x[static_cast<Eigen::Index>(dof % d)] = value;
+  x[k] = value;
   m.set_position(i, x);
 }
 
-/// Sets velocity coordinate `dof` to `value` [m/s] (as set_position_dof).
+/// Sets velocity coordinate `dof` to `value` [m/s].
 template <class Model>
 void set_velocity_dof(Model& m, std::size_t dof, typename Model::scalar value) {
-  const std::size_t d = static_cast<std::size_t>(Model::dim);
-  const auto i = static_cast<edem::index_t>(dof / d);
+  const auto [i, k] = split_dof<Model::dim>(dof);
   auto v = m.particles().velocity(i);
-  v[static_cast<Eigen::Index>(dof % d)] = value;
+  v[k] = value;
   m.set_velocity(i, v);
 }
 

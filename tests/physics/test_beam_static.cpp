@@ -62,6 +62,7 @@ using beam_model =
 using normal = edem::spring<edem::axial, edem::linear>;
 using rotational = edem::spring<edem::angular, edem::linear>;
 using edem::index_t;
+using edem_physics::flat_dof;
 
 constexpr double E = 7.5e9, b = 0.1, hgt = 0.1, span = 1.0, rho = 450.0;  // Pa, m, m, m, kg/m^3
 constexpr double A = b * hgt, I = b * hgt * hgt * hgt / 12.0;
@@ -102,12 +103,8 @@ relaxation relax(beam_model& m, const std::vector<std::size_t>& fixed_dofs, inde
     out.residual = fmax / P;
     if (out.residual < out.tolerance) break;
   }
-  out.deflection = -m.particles().x[2 * r + 1];
+  out.deflection = -m.particles().x[flat_dof<2>(loaded, 1)];
   return out;
-}
-
-std::size_t dof(index_t i, int k) {
-  return 2 * static_cast<std::size_t>(i) + static_cast<std::size_t>(k);
 }
 
 relaxation simply_supported(int n, double P) {
@@ -122,7 +119,7 @@ relaxation simply_supported(int n, double P) {
   m.add_load(n / 2, {0.0, -P});
   const double omega_1 =
       (std::numbers::pi / span) * (std::numbers::pi / span) * std::sqrt(E * I / (rho * A));
-  return relax(m, {dof(0, 0), dof(0, 1), dof(n, 1)}, n / 2, P, omega_1);
+  return relax(m, {flat_dof<2>(0, 0), flat_dof<2>(0, 1), flat_dof<2>(n, 1)}, n / 2, P, omega_1);
 }
 
 /// Cantilever along +x clamped at x = 0 through a ghost particle and a clamp spring of
@@ -141,7 +138,9 @@ relaxation cantilever(int n, double P, double clamp_factor) {
   m.add_load(n, {0.0, -P});
   const double beta = 1.8751040687;  // first root of 1 + cos(x) cosh(x) = 0
   const double omega_1 = (beta / span) * (beta / span) * std::sqrt(E * I / (rho * A));
-  return relax(m, {dof(0, 0), dof(0, 1), dof(ghost, 0), dof(ghost, 1)}, n, P, omega_1);
+  return relax(m,
+               {flat_dof<2>(0, 0), flat_dof<2>(0, 1), flat_dof<2>(ghost, 0), flat_dof<2>(ghost, 1)},
+               n, P, omega_1);
 }
 
 }  // namespace

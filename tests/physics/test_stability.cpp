@@ -56,9 +56,7 @@ using model = edem::model<double, 2, edem::no_damping, edem::central_difference,
                           angular_spring>;
 using edem::index_t;
 
-std::size_t stability_dof(index_t i, int k) {
-  return 2 * static_cast<std::size_t>(i) + static_cast<std::size_t>(k);
-}
+using edem_physics::flat_dof;
 
 struct system_case {
   const char* name;
@@ -82,20 +80,20 @@ std::vector<system_case> systems() {
        {},
        false});
   // (b) fixed-end chain along x, 4 free particles, varied masses and stiffnesses, y fixed
-  out.push_back(
-      {"chain",
-       [] {
-         model m(1e-6);
-         for (int i = 0; i < 6; ++i) m.add_particle({1.0 * i, 0.0}, 1.0 + 0.5 * (i % 2));
-         for (int s = 0; s < 5; ++s) m.add<axial_spring>({s, s + 1}, {1.0e4 * (1.0 + 0.1 * s)});
-         m.fix(0);
-         m.fix(5);
-         for (int i = 1; i < 5; ++i) m.fix(i, 1);
-         return m;
-       },
-       {stability_dof(0, 0), stability_dof(0, 1), stability_dof(5, 0), stability_dof(5, 1),
-        stability_dof(1, 1), stability_dof(2, 1), stability_dof(3, 1), stability_dof(4, 1)},
-       true});
+  out.push_back({"chain",
+                 [] {
+                   model m(1e-6);
+                   for (int i = 0; i < 6; ++i) m.add_particle({1.0 * i, 0.0}, 1.0 + 0.5 * (i % 2));
+                   for (int s = 0; s < 5; ++s)
+                     m.add<axial_spring>({s, s + 1}, {1.0e4 * (1.0 + 0.1 * s)});
+                   m.fix(0);
+                   m.fix(5);
+                   for (int i = 1; i < 5; ++i) m.fix(i, 1);
+                   return m;
+                 },
+                 {flat_dof<2>(0, 0), flat_dof<2>(0, 1), flat_dof<2>(5, 0), flat_dof<2>(5, 1),
+                  flat_dof<2>(1, 1), flat_dof<2>(2, 1), flat_dof<2>(3, 1), flat_dof<2>(4, 1)},
+                 true});
   // (c) 2-D triangle of axial springs, pinned at 0, roller (y fixed) at 1
   out.push_back({"triangle",
                  [] {
@@ -110,7 +108,7 @@ std::vector<system_case> systems() {
                    m.fix(1, 1);
                    return m;
                  },
-                 {stability_dof(0, 0), stability_dof(0, 1), stability_dof(1, 1)},
+                 {flat_dof<2>(0, 0), flat_dof<2>(0, 1), flat_dof<2>(1, 1)},
                  false});
   // (d) three nodes, bent at B: two axial springs and a rotational spring at B; A fixed
   out.push_back({"3-node angular + axial",
@@ -125,7 +123,7 @@ std::vector<system_case> systems() {
                    m.fix(0);
                    return m;
                  },
-                 {stability_dof(0, 0), stability_dof(0, 1)},
+                 {flat_dof<2>(0, 0), flat_dof<2>(0, 1)},
                  false});
   return out;
 }
@@ -150,9 +148,9 @@ double m_norm(const model& m, const std::vector<double>& rest,
 void perturb(model& m, const std::vector<std::size_t>& free, std::uint64_t seed) {
   edem_physics::splitmix rng(seed);
   for (std::size_t r : free) {
-    const auto i = static_cast<edem::index_t>(r / 2);
+    const auto [i, k] = edem_physics::split_dof<2>(r);
     auto x = m.particles().position(i);
-    x[static_cast<Eigen::Index>(r % 2)] += 1e-6 * rng.symmetric();
+    x[k] += 1e-6 * rng.symmetric();
     m.set_position(i, x);
   }
 }
