@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The progress observer and observe_all (model/progress.hpp).
+// The progress observer, its clock and observe_all (model/progress.hpp).
 #include <edem/damping/none.hpp>
 #include <edem/integrators/central_difference.hpp>
 #include <edem/kinematics/axial.hpp>
@@ -11,6 +11,7 @@
 
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -26,6 +27,30 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 }  // namespace
+
+TEST_CASE("progress_clock: percentage, elapsed time and ETA against hand values") {
+  using namespace std::chrono_literals;
+  const auto t0 = std::chrono::steady_clock::time_point{} + 100s;  // any fixed instant
+  edem::progress_clock c(1000, 200, t0);
+  CHECK(c.total_steps() == 1000);
+  CHECK(c.first_step() == 200);
+  CHECK(c.start() == t0);
+  CHECK(c.percent(250) == 25.0);
+  CHECK(c.elapsed(t0 + 4s) == 4.0);
+  // steps 200 to 400 in 8 s: 0.04 s a step, 600 steps left -> 24 s
+  CHECK(c.eta(400, 8.0) == doctest::Approx(24.0).epsilon(1e-15));
+  CHECK(c.eta(1000, 8.0) == 0.0);  // finished
+  CHECK(c.eta(1200, 8.0) == 0.0);  // past the end
+  CHECK(c.eta(200, 8.0) == 0.0);   // nothing done yet to extrapolate from
+  CHECK(c.eta(150, 8.0) == 0.0);
+  // the first step learnt later: 400 steps in 8 s, 600 left -> 12 s
+  c.set_first_step(0);
+  CHECK(c.eta(400, 8.0) == doctest::Approx(12.0).epsilon(1e-15));
+  // eta(step) reads the clock: started 10 s ago at step 0, 50 of 100 steps done -> 10 s
+  const edem::progress_clock now(100, 0, std::chrono::steady_clock::now() - 10s);
+  CHECK(now.eta(50) == doctest::Approx(10.0).epsilon(0.02));
+  CHECK(now.elapsed() == doctest::Approx(10.0).epsilon(0.02));
+}
 
 TEST_CASE("progress: a line every N steps with the fraction done, and at the end") {
   two m(1e-4);

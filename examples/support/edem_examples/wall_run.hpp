@@ -22,6 +22,7 @@
 #include <edem/io/checkpoint.hpp>
 #include <edem/io/csv.hpp>
 #include <edem/io/vtk.hpp>
+#include <edem/model/progress.hpp>
 #include <edem/specimens/shear_wall.hpp>
 
 #include <algorithm>
@@ -218,15 +219,13 @@ class failure_log {
 };
 
 /// When to print a progress line: at the first sample at or after every `parts`-th of the
-/// run's steps (counted from step 0, so a resumed run prints at the same points).
+/// run's steps (counted from step 0, so a resumed run prints at the same points); the
+/// percentage, elapsed time and ETA of the line from an edem::progress_clock.
 class progress {
  public:
   progress(std::uint64_t total, std::uint64_t parts, std::uint64_t step_now,
            std::chrono::steady_clock::time_point start)
-      : m_total(total),
-        m_part(std::max<std::uint64_t>(1, total / parts)),
-        m_first(step_now),
-        m_start(start) {
+      : m_clock(total, step_now, start), m_part(std::max<std::uint64_t>(1, total / parts)) {
     while (m_next < step_now) m_next += m_part;
   }
   /// True (once) when a line is due at `step`.
@@ -235,24 +234,16 @@ class progress {
     m_next += m_part;
     return true;
   }
-  [[nodiscard]] double percent(std::uint64_t step) const {
-    return 100.0 * static_cast<double>(step) / static_cast<double>(m_total);
-  }
+  [[nodiscard]] double percent(std::uint64_t step) const { return m_clock.percent(step); }
   /// s of wall-clock time since `start`.
-  [[nodiscard]] double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
-  }
+  [[nodiscard]] double seconds() const { return m_clock.elapsed(); }
   /// s of wall-clock time left at `step`: the time per step of this run so far (a resumed
   /// run counts from the step it resumed at) times the steps left; 0 before the first step.
-  [[nodiscard]] double eta(std::uint64_t step) const {
-    if (step <= m_first) return 0.0;
-    const double left = step < m_total ? static_cast<double>(m_total - step) : 0.0;
-    return seconds() / static_cast<double>(step - m_first) * left;
-  }
+  [[nodiscard]] double eta(std::uint64_t step) const { return m_clock.eta(step); }
 
  private:
-  std::uint64_t m_total, m_part, m_first, m_next = 0;
-  std::chrono::steady_clock::time_point m_start;
+  edem::progress_clock m_clock;
+  std::uint64_t m_part, m_next = 0;
 };
 
 // ---------------------------------------------------------------- refusals before a run

@@ -15,6 +15,9 @@
 ///
 /// To observe with it and something else at once: `edem::observe_all(progress, recorder)`
 /// forwards each call to every observer in turn.
+///
+/// A program printing lines of its own (with its own quantities) times them with a
+/// `progress_clock`, the printer's: the percentage done, the elapsed time and the ETA.
 
 #include <chrono>
 #include <cstdint>
@@ -32,19 +35,62 @@ struct progress_options {
   std::string label = "run";      ///< what the line starts with
 };
 
+/// The clock of a run's progress lines: where and when the run started, how far it is, how
+/// long it has taken and how long it will still take. The ETA is the elapsed time per step
+/// of this run (counted from its first step, e.g. a checkpoint's) times the steps left.
+class progress_clock {
+ public:
+  using time_point = std::chrono::steady_clock::time_point;
+
+  /// A run to step `total_steps` (0: unknown) from step `first_step`, started at `start`.
+  explicit progress_clock(std::uint64_t total_steps = 0, std::uint64_t first_step = 0,
+                          time_point start = std::chrono::steady_clock::now())
+      : m_total(total_steps), m_first(first_step), m_start(start) {}
+
+  /// The run starts from `step` after all (an observer learns it at its first call).
+  void set_first_step(std::uint64_t step) { m_first = step; }
+
+  [[nodiscard]] std::uint64_t total_steps() const { return m_total; }
+  [[nodiscard]] std::uint64_t first_step() const { return m_first; }
+  [[nodiscard]] time_point start() const { return m_start; }
+
+  /// % of total_steps() reached at `step` (total_steps() > 0).
+  [[nodiscard]] double percent(std::uint64_t step) const {
+    return 100.0 * static_cast<double>(step) / static_cast<double>(m_total);
+  }
+  /// s of wall-clock time from the start to `now`.
+  [[nodiscard]] double elapsed(time_point now = std::chrono::steady_clock::now()) const {
+    return std::chrono::duration<double>(now - m_start).count();
+  }
+  /// s of wall-clock time left at `step`, `elapsed` s after the start: elapsed / (step -
+  /// first_step()) x (total_steps() - step); 0 at or before the first step and from
+  /// total_steps() on.
+  [[nodiscard]] double eta(std::uint64_t step, double elapsed) const {
+    if (step <= m_first) return 0.0;
+    const double left = step < m_total ? static_cast<double>(m_total - step) : 0.0;
+    return elapsed / static_cast<double>(step - m_first) * left;
+  }
+  /// The same, now.
+  [[nodiscard]] double eta(std::uint64_t step) const { return eta(step, elapsed()); }
+
+ private:
+  std::uint64_t m_total, m_first;
+  time_point m_start;
+};
+
 /// Observer printing progress lines to a stream (see the file comment).
 class progress_printer {
  public:
   explicit progress_printer(std::ostream& out, progress_options o = {})
-      : m_out(&out),
-        m_o(std::move(o)),
-        m_start(std::chrono::steady_clock::now()),
-        m_last(m_start) {}
+      : m_out(&out), m_o(std::move(o)), m_clock(m_o.total_steps), m_last(m_clock.start()) {}
 
   template <class Model>
   void on_step(const Model& m) {
     const std::uint64_t k = m.step_count();
-    if (m_first_step == none) m_first_step = k - 1;  // the run may start from a checkpoint
+    if (!m_begun) {  // the run may start from a checkpoint
+      m_clock.set_first_step(k - 1);
+      m_begun = true;
+    }
     bool due = k == m_o.total_steps;
     if (m_o.every_steps > 0) {
       due = due || k % m_o.every_steps == 0;
@@ -59,24 +105,18 @@ class progress_printer {
   [[nodiscard]] std::uint64_t lines() const { return m_lines; }
 
  private:
-  static constexpr std::uint64_t none = ~std::uint64_t(0);
-
   void print(std::uint64_t k, double t) {
     const auto now = std::chrono::steady_clock::now();
     m_last = now;
-    const double elapsed = std::chrono::duration<double>(now - m_start).count();
+    const double elapsed = m_clock.elapsed(now);
     char line[256];
     int n = 0;
     if (m_o.total_steps > 0) {
-      const double done = static_cast<double>(k - m_first_step);
-      const double left = k < m_o.total_steps ? static_cast<double>(m_o.total_steps - k) : 0.0;
-      const double eta = done > 0 ? elapsed / done * left : 0.0;
       n = std::snprintf(line, sizeof line,
                         "%s: step %llu/%llu (%.1f %%), t = %.6g s, %.1f s elapsed, ETA %.1f s\n",
                         m_o.label.c_str(), static_cast<unsigned long long>(k),
-                        static_cast<unsigned long long>(m_o.total_steps),
-                        100.0 * static_cast<double>(k) / static_cast<double>(m_o.total_steps), t,
-                        elapsed, eta);
+                        static_cast<unsigned long long>(m_o.total_steps), m_clock.percent(k), t,
+                        elapsed, m_clock.eta(k, elapsed));
     } else {
       n = std::snprintf(line, sizeof line, "%s: step %llu, t = %.6g s, %.1f s elapsed\n",
                         m_o.label.c_str(), static_cast<unsigned long long>(k), t, elapsed);
@@ -87,8 +127,9 @@ class progress_printer {
 
   std::ostream* m_out;
   progress_options m_o;
-  std::chrono::steady_clock::time_point m_start, m_last;
-  std::uint64_t m_first_step = none;
+  progress_clock m_clock;
+  progress_clock::time_point m_last;  ///< of the last line (or the start)
+  bool m_begun = false;
   std::uint64_t m_lines = 0;
 };
 
