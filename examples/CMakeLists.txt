@@ -45,6 +45,18 @@ if(TARGET shear_wall)
   set_tests_properties(demo.failure_order PROPERTIES LABELS demo FIXTURES_REQUIRED demo_wall)
 endif()
 
+# The house of examples/house_collapse.cpp at its defaults: it must collapse and write its
+# outputs (a few minutes on 2 cores; docs/members_3d.md section 4).
+if(TARGET house_collapse)
+  add_test(NAME demo.house_collapse
+    COMMAND house_collapse --out "${PROJECT_BINARY_DIR}/results/house_collapse")
+  add_test(NAME demo.house_collapse.outputs
+    COMMAND ${CMAKE_COMMAND} -DOUT=${PROJECT_BINARY_DIR}/results/house_collapse
+            -P ${PROJECT_SOURCE_DIR}/tests/specimens/check_house_collapse.cmake)
+  set_tests_properties(demo.house_collapse PROPERTIES LABELS demo FIXTURES_SETUP demo_house)
+  set_tests_properties(demo.house_collapse.outputs PROPERTIES LABELS demo FIXTURES_REQUIRED demo_house)
+endif()
+
 # demo.resume.<example>: a killed and resumed run of a reduced case gives the same files as an
 # unbroken one (tests/robustness/example_resume.cmake). Labelled demo: each runs its example
 # about twice, so it belongs with the examples' workflow, not the unit tests (nor under the

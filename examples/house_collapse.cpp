@@ -89,11 +89,12 @@ struct house_options {
   double roof_kpa = 1.0, floor_kpa = 1.2;  // kN/m^2 of plan: seismic weights
   double joint_moment_kNm = 1.5;           // peak moment of the joint law [kN m]
   double joint_rotation = 0.05;            // rotation at the peak [rad]
-  double pga_g = 1.2, duration = 12.0;     // the synthetic records
+  double pga_g = 2.0, duration = 10.0;     // the synthetic records
   double alpha = 1.0, settle_s = 1.0;      // 1/s mass-proportional damping; settling time
   double after_s = 3.0;                    // s after the record (or after collapse)
   double vtk_every_s = 0.1, sample_ms = 10.0, dt = 0.0;
-  int seed = 1, column_segments = 3, beam_segments = 2;
+  double contact_radius = 0.25;              // m, of every member axis node
+  int seed = 1, column_segments = 4, beam_segments = 3;
 };
 
 /// One end of a member at a joint: its own particle, and the frame nodes for the rotational
@@ -256,21 +257,17 @@ std::unique_ptr<house> build_house(const house_options& o) {
     m.add<wall_brace>({foot, top}, brace_law(o.bay, o.storey));
     ++hp->brace_count[static_cast<std::size_t>(w.level)];
   }
-  // contact: the members' interior axis nodes and the columns' end nodes (member ends that
-  // meet a column sit on the column's node and stay out of it)
+  // contact: every axis node of every member, about half the node spacing, so members land
+  // on each other and not between each other's particles; particles built overlapping (a
+  // member's end on its column's node, beam ends meeting there) never touch
   edem::contact_params<double> c;
   c.kn = 2e6;  // N/m: ~1 mm of overlap under a storey column's share of the house
   c.restitution = 0.2;
   c.friction = 0.5;
-  m.enable_contact(c, 0.02);
-  const double radius = 0.06;  // m: about half the 105 mm section
-  for (std::size_t k = 0; k < hp->members.size(); ++k) {
-    const auto& mem = hp->members[k];
-    for (std::size_t a = 0; a < mem.nodes.size(); ++a) {
-      const bool end = a == 0 || a + 1 == mem.nodes.size();
-      if (!end || hp->member_kind[k] == 0) m.set_contact_radius(mem.nodes[a], radius);
-    }
-  }
+  m.enable_contact(c, 0.02, true);
+  const double radius = o.contact_radius;
+  for (const auto& mem : hp->members)
+    for (const index_t i : mem.nodes) m.set_contact_radius(i, radius);
   m.add_contact_plane(v3(0, 0, -radius), v3(0, 0, 1), c);
   m.set_gravity(v3(0, 0, -9.81));
   (void)span;
@@ -407,6 +404,8 @@ int run(int argc, char** argv) {
               cli::at_least(0))
       .option("column-segments", o.column_segments, "segments per column", cli::within(2, 20))
       .option("beam-segments", o.beam_segments, "segments per beam", cli::within(2, 20))
+      .option("contact-radius", o.contact_radius, "contact radius of the member axis nodes [m]",
+              cli::greater(0))
       .option("dt", o.dt, "time step [s] (0: 0.9 of the stable limit)", cli::at_least(0))
       .option("vtk-every-s", o.vtk_every_s, "VTK snapshot interval [s] (0: none)", cli::at_least(0))
       .option("sample-ms", o.sample_ms, "drift sampling interval [ms]", cli::greater(0));
@@ -473,8 +472,9 @@ int run(int argc, char** argv) {
   m.set_ground_acceleration(rec.ground);
   const double t_end = record_end + o.after_s;
   const auto total = static_cast<std::uint64_t>(std::ceil(t_end / dt));
-  edem::progress_printer progress(std::cout,
-                                  {.total_steps = total, .interval_s = 10.0, .label = "house"});
+  // the model's step count includes the settling steps
+  edem::progress_printer progress(
+      std::cout, {.total_steps = m.step_count() + total, .interval_s = 10.0, .label = "house"});
   auto observer = edem::observe_all(progress, rec);
 
   std::filesystem::create_directories(out / "vtk");

@@ -1,0 +1,22 @@
+# SPDX-License-Identifier: MIT
+# demo.house_collapse.outputs: the default house run (demo.house_collapse) collapsed and wrote
+# every output its header lists. -DOUT=<the run's --out directory>.
+foreach(f drift.csv failures.csv summary.json sequence.svg drift.svg house.pvd)
+  if(NOT EXISTS "${OUT}/${f}")
+    message(FATAL_ERROR "house_collapse wrote no ${OUT}/${f}")
+  endif()
+endforeach()
+file(READ "${OUT}/summary.json" summary)
+string(JSON collapsed GET "${summary}" collapsed)
+if(NOT collapsed)
+  message(FATAL_ERROR "house_collapse: the default house did not collapse (summary.json: collapsed = ${collapsed})")
+endif()
+string(JSON t GET "${summary}" collapse_time_s)
+string(JSON failures GET "${summary}" failures)
+string(JSON first GET "${summary}" first_failure kind)
+file(GLOB snapshots "${OUT}/vtk/house_*.vtp")
+list(LENGTH snapshots n)
+if(n LESS 10)
+  message(FATAL_ERROR "house_collapse: ${n} VTK snapshots, expected at least 10")
+endif()
+message(STATUS "house_collapse: collapsed at ${t} s after ${failures} failures (first: ${first}); ${n} snapshots")
