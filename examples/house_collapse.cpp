@@ -598,7 +598,7 @@ int run(int argc, char** argv) {
     canvas.set_title("house_collapse: seen from the south, x-z (" +
                      std::string(rec.collapse ? "collapsed" : "standing") + ")");
     const auto segs = axis_segments(h);
-    const double pitch = 8.0;
+    const double pitch = 10.0;
     for (std::size_t k = 0; k < pick.size(); ++k) {
       const auto& x = frames[pick[k]].second;
       const double ox = pitch * static_cast<double>(k);
@@ -612,7 +612,7 @@ int run(int argc, char** argv) {
       std::snprintf(label, sizeof label, "t = %.2f s", frames[pick[k]].first);
       canvas.text(ox + 2.7, 6.4, label, {.size = 13, .anchor = "middle"});
     }
-    canvas.set_view(-1.5, pitch * 6 - 1.5, -0.5, 6.8);
+    canvas.set_view(-2.0, pitch * 6 - 1.0, -0.5, 6.8);
     canvas.save(out / "sequence.svg");
   }
   // drift.svg
