@@ -14,9 +14,13 @@ foreach(f IN ITEMS
     "${PREFIX}/${INCLUDEDIR}/edem/io/checkpoint.hpp"
     "${PREFIX}/${INCLUDEDIR}/edem/testing/conformance.hpp"
     "${PREFIX}/${INCLUDEDIR}/edem/testing/benchmark.hpp"
+    "${PREFIX}/${INCLUDEDIR}/edem/contact/contact_set.hpp"
+    "${PREFIX}/${INCLUDEDIR}/edem/build/member_3d.hpp"
     "${_doc}/LICENSE"
     "${_doc}/method.md"
-    "${_doc}/architecture.md")
+    "${_doc}/architecture.md"
+    "${_doc}/contact.md"
+    "${_doc}/members_3d.md")
   if(NOT EXISTS "${f}")
     message(FATAL_ERROR "not installed: ${f}")
   endif()
