@@ -287,7 +287,7 @@ class contact_set {
   void pair_forces(const particle_set<S, D>& p, S dt, int threads) {
     const auto count = static_cast<std::ptrdiff_t>(m_pairs.size());
     std::size_t touching = 0;
-    const int team = threads;
+    [[maybe_unused]] const int team = threads;  // unused without OpenMP
     EDEM_OMP(omp parallel for num_threads(team) schedule(static) reduction(+ : touching))
     for (std::ptrdiff_t s = 0; s < count; ++s) {
       const auto q = static_cast<std::size_t>(s);
