@@ -28,7 +28,19 @@ endif()
 add_test(NAME bench.custom_law_smoke COMMAND bench_custom_law --benchmark_min_time=0.01)
 set_tests_properties(bench.custom_law_smoke PROPERTIES LABELS bench)
 
+# bench/pile_data: writes BM_contact_pile's settled pile as a LAMMPS data file and the law
+# as LAMMPS variables, for bench/contact_pile.lmp (bench/README.md, "Contact versus LAMMPS").
+add_executable(contact_pile_data "${CMAKE_CURRENT_SOURCE_DIR}/pile_data/contact_pile_data.cpp")
+target_link_libraries(contact_pile_data PRIVATE edem::edem)
+edem_target_warnings(contact_pile_data)
+edem_target_speed(contact_pile_data)
+if(EDEM_NATIVE)
+  target_compile_options(contact_pile_data PRIVATE -march=native)
+endif()
+
 # Not a measurement: just proves every benchmark runs (Google Benchmark 1.7: seconds),
-# without the n = 500 lattices (1.5e6 springs each: minutes to build in a Debug build).
-add_test(NAME bench.smoke COMMAND edem_bench --benchmark_min_time=0.01 "--benchmark_filter=-/500")
+# without the n = 500 lattices (1.5e6 springs each: minutes to build in a Debug build) and
+# the contact piles (their untimed settling is 18000 steps of 8000 or 32000 spheres).
+add_test(NAME bench.smoke COMMAND edem_bench --benchmark_min_time=0.01
+                                  "--benchmark_filter=-/500|BM_contact_pile")
 set_tests_properties(bench.smoke PROPERTIES LABELS bench)

@@ -20,6 +20,11 @@
 //                                          (nothing breaks: the bookkeeping's cost)
 //   BM_lattice_step_breakable/158          every spring breakable<linear> (same forces)
 //   BM_shear_wall_steps                    the full shear wall of specimens/shear_wall.hpp
+//   BM_contact_pile/<n>                    contact: a settled pile of n spheres in a box
+//                                          (bench/contact_pile.hpp), 1 thread
+//   BM_contact_pile_threads/<n>/<t>        the same on t threads (set_threads(t, 0))
+#include "contact_pile.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <edem/edem.hpp>
@@ -28,6 +33,7 @@
 #include <edem/testing/benchmark.hpp>
 
 #include <chrono>
+#include <map>
 #include <random>
 
 namespace {
@@ -308,6 +314,51 @@ void BM_shear_wall_steps(benchmark::State& state) {
   state.counters["threads"] = static_cast<double>(state.range(0));
 }
 
+/// The settled pile of n particles (edem_bench::settle_pile: some 18000 steps), made once
+/// per process and shared by the benchmarks of that size.
+const edem_bench::pile_state& settled_pile(int n) {
+  static std::map<int, edem_bench::pile_state> cache;
+  auto it = cache.find(n);
+  if (it == cache.end())
+    it = cache.emplace(n, edem_bench::settle_pile(edem_bench::pile_of(n))).first;
+  return it->second;
+}
+
+/// Contact: one full step of the settled pile per iteration (the Verlet list check and
+/// its rebuilds, pair and plane forces, gravity, integration), from the settled positions
+/// and velocities with the tangential springs from zero, after `warmup` untimed steps
+/// (LAMMPS's deck does the same: bench/contact_pile.lmp). Counters: ns_per_particle (step
+/// time / particles), touching_pairs_per_particle and plane_contacts at the end, and
+/// list_builds (while timed, per 1000 steps).
+void contact_pile(benchmark::State& state, int n, int threads) {
+  constexpr int warmup = 200;
+  const auto p = edem_bench::pile_of(n);
+  auto m = edem_bench::make_pile(p, settled_pile(n));
+  m.set_threads(threads, 0);  // the spring list is empty: parallel at any size
+  m.run(warmup);
+  const auto builds = m.contacts().builds();
+  for (auto _ : state) {
+    m.step();
+    benchmark::DoNotOptimize(m.particles().x.data());
+  }
+  const auto steps = static_cast<double>(state.iterations());
+  state.counters["particles"] = n;
+  state.counters["threads"] = threads;
+  state.counters["ns_per_particle"] = benchmark::Counter(
+      n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["touching_pairs_per_particle"] =
+      static_cast<double>(m.contacts().touching_pairs()) / n;
+  state.counters["plane_contacts"] = static_cast<double>(m.contacts().touching_planes());
+  state.counters["list_builds_per_1000_steps"] =
+      1000.0 * static_cast<double>(m.contacts().builds() - builds) / steps;
+}
+void BM_contact_pile(benchmark::State& state) {
+  contact_pile(state, static_cast<int>(state.range(0)), 1);
+}
+void BM_contact_pile_threads(benchmark::State& state) {
+  contact_pile(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+}
+
 }  // namespace
 
 BENCHMARK(BM_lattice_step)->Arg(16)->Arg(50)->Arg(158)->Arg(500);
@@ -346,3 +397,11 @@ BENCHMARK(BM_fracture_observer)->Args({158, 0})->Args({158, 1});
 BENCHMARK(BM_lattice_step_breakable)->Arg(158);
 BENCHMARK(BM_memory)->Args({158, 0})->Args({158, 1})->Iterations(1);
 BENCHMARK(BM_shear_wall_steps)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_contact_pile)->Arg(8000)->Arg(32000)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_contact_pile_threads)
+    ->Args({8000, 1})
+    ->Args({8000, 2})
+    ->Args({32000, 1})
+    ->Args({32000, 2})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
