@@ -142,7 +142,7 @@ class contact_set {
         m_force[i * D + k] -= m_pair_force[q * D + k];
       }
     }
-    plane_forces(p, dt);
+    plane_forces(p, dt, m_members.size() >= min_pairs ? threads : 1);
   }
 
   /// Adds the contact forces of particles [b, e) to p.f.
@@ -276,7 +276,7 @@ class contact_set {
   }
   vector plane_history(std::size_t a, index_t i) const {
     return Eigen::Map<const vector>(m_plane_history.data() +
-                                    (a * m_radius.size() + static_cast<std::size_t>(i)) * D);
+                                    (static_cast<std::size_t>(i) * m_planes.size() + a) * D);
   }
 
   bool moved_past_half_skin(const particle_set<S, D>& p) const {
@@ -367,19 +367,22 @@ class contact_set {
     const S un = u.dot(n);
     const auto nr = normal_force(c, zeta, m_eff, delta, un);
     const vector ut = u - un * n;
-    // keep the spring in the tangent plane as the contact turns, with its length
-    const S len = xi.norm();
-    xi -= xi.dot(n) * n;
-    const S len_now = xi.norm();
-    if (len_now > S(0)) xi *= len / len_now;
+    // keep the spring in the tangent plane as the contact turns, with its length (squared
+    // lengths: one square root; none for a new contact)
+    const S len2 = xi.squaredNorm();
+    if (len2 > S(0)) {
+      xi -= xi.dot(n) * n;
+      const S now2 = xi.squaredNorm();
+      if (now2 > S(0)) xi *= sqrt(len2 / now2);
+    }
     xi += ut * dt;
     const S kt = c.tangential_stiffness_ratio * nr.stiffness;
     const S ct = c.tangential_damping_ratio * nr.damping;
     vector ft = -kt * xi - ct * ut;
     const S limit = c.friction * std::max(nr.force, S(0));
-    const S ft_len = ft.norm();
-    if (ft_len > limit) {  // sliding: the force on the cone, the spring at its length
-      ft *= ft_len > S(0) ? limit / ft_len : S(0);
+    const S ft2 = ft.squaredNorm();
+    if (ft2 > limit * limit) {  // sliding: the force on the cone, the spring at its length
+      ft *= limit / sqrt(ft2);
       if (kt > S(0)) xi = -(ft + ct * ut) / kt;
     }
     return nr.force * n + ft;
@@ -393,34 +396,47 @@ class contact_set {
       const auto q = static_cast<std::size_t>(s);
       const index_t i = m_pairs[q][0], j = m_pairs[q][1];
       const vector d = p.position(j) - p.position(i);
-      const S dist = d.norm();
-      const S delta = radius(i) + radius(j) - dist;
+      const S d2 = d.squaredNorm();
+      const S reach = m_radius[static_cast<std::size_t>(i)] + m_radius[static_cast<std::size_t>(j)];
       Eigen::Map<vector> out(m_pair_force.data() + q * D);
-      if (!(delta > S(0)) || dist == S(0)) {
+      if (!(d2 < reach * reach) || d2 == S(0)) {  // apart (listed within the skin)
         out.setZero();
         Eigen::Map<vector>(m_history.data() + q * D).setZero();
         continue;
       }
       ++touching;
+      using std::sqrt;
+      const S dist = sqrt(d2);
       const auto ii = static_cast<std::size_t>(i), jj = static_cast<std::size_t>(j);
       const S m_eff = p.mass[ii] * p.mass[jj] / (p.mass[ii] + p.mass[jj]);
-      out = contact_force(m_params, m_zeta, m_eff, delta, vector(d / dist),
+      out = contact_force(m_params, m_zeta, m_eff, reach - dist, vector(d * (S(1) / dist)),
                           vector(p.velocity(j) - p.velocity(i)), dt, m_history.data() + q * D);
     }
     m_touching_pairs = touching;
   }
 
-  void plane_forces(const particle_set<S, D>& p, S dt) {
+  /// Particle by particle (each adds its own planes' forces after its pairs', in plane
+  /// order: parallel over particles, the same bits on any thread count).
+  void plane_forces(const particle_set<S, D>& p, S dt, [[maybe_unused]] int threads) {
     std::size_t touching = 0;
-    const std::size_t n = m_radius.size();
-    for (std::size_t a = 0; a < m_planes.size(); ++a) {
-      const auto& pl = m_planes[a];
-      for (const index_t i : m_members) {
-        const auto ii = static_cast<std::size_t>(i);
-        S* xi = m_plane_history.data() + (a * n + ii) * D;
-        const S delta = plane_overlap(pl, p, i);
+    const std::size_t planes = m_planes.size();
+    if (planes == 0) {
+      m_touching_planes = 0;
+      return;
+    }
+    const auto count = static_cast<std::ptrdiff_t>(m_members.size());
+    EDEM_OMP(omp parallel for num_threads(threads) schedule(static) reduction(+ : touching))
+    for (std::ptrdiff_t s = 0; s < count; ++s) {
+      const index_t i = m_members[static_cast<std::size_t>(s)];
+      const auto ii = static_cast<std::size_t>(i);
+      const vector x = p.position(i);
+      const S r = m_radius[ii];
+      for (std::size_t a = 0; a < planes; ++a) {
+        const auto& pl = m_planes[a];
+        S* xi = m_plane_history.data() + (ii * planes + a) * D;
+        const S delta = r - (x - pl.point).dot(pl.normal);
         if (!(delta > S(0))) {
-          Eigen::Map<vector>(xi).setZero();
+          for (std::size_t k = 0; k < D; ++k) xi[k] = S(0);  // apart: forgets its history
           continue;
         }
         ++touching;
@@ -443,7 +459,7 @@ class contact_set {
   std::vector<index_t> m_members;  ///< particles with a radius > 0, ascending
   std::vector<contact_plane<S, D>> m_planes;
   std::vector<S> m_plane_zeta;
-  std::vector<S> m_plane_history;  ///< per plane, per particle, D: tangential springs [m]
+  std::vector<S> m_plane_history;  ///< per particle, per plane, D: tangential springs [m]
   std::vector<contact_pair> m_pairs, m_new_pairs;
   std::vector<S> m_history, m_new_history;  ///< per pair, D: tangential springs [m]
   std::vector<S> m_pair_force;              ///< per pair, D: force on the second particle [N]
