@@ -156,7 +156,6 @@ std::unique_ptr<house> build_house(const house_options& o) {
   auto hp = std::make_unique<house>(o.dt > 0 ? o.dt : 1e-4);
   auto& m = hp->model;
   const int n = 4;  // grid lines each way
-  const double span = o.bay * (n - 1);
   const auto grid = [&](int i, int j, int level) {
     return v3(o.bay * i, o.bay * j, o.storey * level);
   };
@@ -270,7 +269,6 @@ std::unique_ptr<house> build_house(const house_options& o) {
     for (const index_t i : mem.nodes) m.set_contact_radius(i, radius);
   m.add_contact_plane(v3(0, 0, -radius), v3(0, 0, 1), c);
   m.set_gravity(v3(0, 0, -9.81));
-  (void)span;
   return hp;
 }
 

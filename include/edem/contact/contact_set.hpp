@@ -9,9 +9,10 @@
 /// the last build, when a spring has broken (the pair it joined may now touch) or when the
 /// setup changed; histories of pairs that stay in the list carry over. (2) Each listed pair
 /// computes its force from its own data only (in parallel), (3) the pair forces are added to
-/// a per-particle contact force in list order, then the planes' (serially: the result does
-/// not depend on the thread count), and (4) the model adds that force to each block of
-/// particles with the body forces.
+/// a per-particle contact force in list order (serially), then each particle adds its planes'
+/// forces in plane order (in parallel over particles): the result does not depend on the
+/// thread count, and (4) the model adds that force to each block of particles with the body
+/// forces.
 
 #include "../detail/parallel.hpp"
 #include "../detail/require.hpp"
