@@ -23,7 +23,8 @@ endif()
 edem_target_warnings(edem_tests)
 edem_target_speed(edem_tests)
 # Every test file includes Eigen, doctest and most of edem: parse them once. main.cpp is
-# left out because it must define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN before doctest.h.
+# left out because it must define DOCTEST_CONFIG_IMPLEMENT before doctest.h (it has its own
+# main: a filtered run that matches no test case fails).
 target_precompile_headers(edem_tests PRIVATE <doctest/doctest.h> <edem/edem.hpp>)
 set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
 # Unity build (EDEM_UNITY_TESTS, default ON): the test files are compiled in batches of

@@ -389,7 +389,7 @@ TEST_CASE("characteristic values: a plateau at Pmax, d_Pmax is its first point")
   CHECK(r.area == rel(886.4, 1e-12));
 }
 
-TEST_CASE("characteristic values: late knee, P at 1/150 rad governs; 1/120 rad unreached") {
+TEST_CASE("characteristic values: late knee, P at 1/150 rad governs, 1/120 rad unreached") {
   SUBCASE("P1/150 governs") {
     // O -> (0.03, 12 000) slope 4e5 -> peak (0.09, 16 000) -> (0.12, 15 000), H = 2.4.
     const std::vector<double> d{0.0, 0.03, 0.09, 0.12}, p{0.0, 12000.0, 16000.0, 15000.0};

@@ -144,7 +144,7 @@ TEST_CASE("fragility: capacity of a record from its runs, first collapse") {
       {"intensity"});
 }
 
-TEST_CASE("fragility: data that determine no curve are refused; separated data hit the bound") {
+TEST_CASE("fragility: data that determine no curve are refused, separated data hit the bound") {
   using T = edem::collapse_trial;
   edem_test::expect_error<std::domain_error>(
       [] {

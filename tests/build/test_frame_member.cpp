@@ -74,7 +74,7 @@ TEST_CASE("frame member: uniform chain, counts, Kn, Ks and masses by hand") {
   CHECK(m.particles().position(mem.last())[0] == 1.0);
 }
 
-TEST_CASE("frame member: spacing rounds up to equal segments; oblique axis; count mode") {
+TEST_CASE("frame member: spacing rounds up to equal segments, oblique axis, count mode") {
   frame_model m(1e-6, {0.05});
   // 0.9 m at 0.2 m: 4.5 -> 5 segments of 0.18 m
   const auto a = edem::build::add_frame_member(m, timber(V(0, 0), V(0.9, 0), 0.2));
@@ -99,7 +99,7 @@ TEST_CASE("frame member: spacing rounds up to equal segments; oblique axis; coun
   CHECK(total_mass(m) == doctest::Approx(450 * 0.012 * 8.9).epsilon(1e-13));
 }
 
-TEST_CASE("frame member: through points become particles; Ks from the mean arm") {
+TEST_CASE("frame member: through points become particles, Ks from the mean arm") {
   frame_model m(1e-6, {0.05});
   auto s = timber(V(0, 0), V(1, 0), 0.25);
   s.through = {V(0.1, 0), V(1.0, 0), V(0.1 + 1e-8, 0)};  // an end and a near-duplicate merge

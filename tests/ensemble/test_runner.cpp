@@ -92,7 +92,7 @@ TEST_CASE("ensemble row: numbers round-trip exactly as text, NaN is an empty val
                                                  {"'abc': expected a number"});
 }
 
-TEST_CASE("ensemble case file: written and read back; other cases and damaged files refused") {
+TEST_CASE("ensemble case file: written and read back, other cases and damaged files refused") {
   temp_dir d;
   const ens::case_spec c{"r001_pga1.5", "wall x|record y|pga 1.5"};
   ens::row r;
@@ -141,7 +141,7 @@ TEST_CASE("ensemble cases: ids must be valid file names, unique, keys one line")
   CHECK_NOTHROW(ens::validate_cases({{"r000_pga0.5", "x"}, {"free_vibration", "y"}}));
 }
 
-TEST_CASE("ensemble run: the same rows and files with 1, 2 and 3 threads; every case once") {
+TEST_CASE("ensemble run: the same rows and files with 1, 2 and 3 threads, every case once") {
   const auto cases = make_cases(11);
   std::vector<std::vector<ens::case_outcome>> runs;
   std::vector<std::string> files;
@@ -215,7 +215,7 @@ TEST_CASE("ensemble run: a rerun runs nothing that is stored, progress counts wh
   CHECK(calls == 6);
 }
 
-TEST_CASE("ensemble run: ranges run their cases only; the halves together equal one run") {
+TEST_CASE("ensemble run: ranges run their cases only, the halves together equal one run") {
   const auto cases = make_cases(7);
   temp_dir whole, halves;
   ens::run_options o;

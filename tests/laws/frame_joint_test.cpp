@@ -46,7 +46,7 @@ struct joint_specimen {
 
 }  // namespace
 
-TEST_CASE("frame joint: C120 axial + linear shear; tension fracture removes the shear spring") {
+TEST_CASE("frame joint: C120 axial + linear shear, tension fracture removes the shear spring") {
   const double ks = 2e6;  // N/m, shear stiffness of the joint (a user's choice)
   std::vector<edem::vec<double, 2>> u;
   for (int k = 0; k <= 400; ++k) u.emplace_back(-0.01e-3 * k, 0.05e-3 * k);  // to 20 mm up

@@ -48,7 +48,7 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
-TEST_CASE("checkpoint: restore includes the slip_pinching history; the run continues bit for bit") {
+TEST_CASE("checkpoint: restore includes the slip_pinching history, the run continues bit for bit") {
   joint_model ref(dt);
   build(ref);
   run_forces(ref, 600);  // t = 0.6 s: past the reversal at 0.25 s, reloading the other way

@@ -148,7 +148,7 @@ TEST_CASE(
   CHECK(lift_roller > lift_rod + 2e-3);
 }
 
-TEST_CASE("shear wall: no rocking with rigid supports, gamma0 = gamma; rocking removed otherwise") {
+TEST_CASE("shear wall: no rocking with rigid supports, gamma0 = gamma, rocking removed otherwise") {
   shear_wall_params p = coarse(0.040);
   {
     shear_wall_params r = p;  // rigid clamps, bearings, tie-rod and members

@@ -44,7 +44,7 @@ void two_masses(Model& m) {
 }
 }  // namespace
 
-TEST_CASE("mutators: set_position moves a particle and leaves x0; bad input is refused") {
+TEST_CASE("mutators: set_position moves a particle and leaves x0, bad input is refused") {
   undamped m(1e-4);
   two_masses(m);
   m.set_position(1, V(1.25, -0.5));
@@ -80,7 +80,7 @@ TEST_CASE("mutators: set_velocity sets the velocity the next step starts from") 
                  "particle velocity [m/s] = (0, inf): expected finite components"));
 }
 
-TEST_CASE("mutators: set_mass and add_mass set mass and inverse mass; bad masses are refused") {
+TEST_CASE("mutators: set_mass and add_mass set mass and inverse mass, bad masses are refused") {
   undamped m(1e-4);
   two_masses(m);
   m.set_mass(0, 4.0);
