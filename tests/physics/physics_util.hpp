@@ -7,6 +7,7 @@
 /// (never with the library's own `stiffness_matrix()`, which the Gershgorin estimate uses),
 /// or by hand, and its frequencies come from Eigen's dense symmetric eigen-solver.
 
+#include <edem/detail/splitmix64.hpp>
 #include <edem/edem.hpp>
 
 #include <Eigen/Dense>
@@ -27,12 +28,7 @@ namespace edem_physics {
 class splitmix {
  public:
   explicit splitmix(std::uint64_t seed) : m_state(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (m_state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
+  std::uint64_t next() { return edem::detail::splitmix64_next(m_state); }
   /// Uniform in [-1, 1).
   double symmetric() { return static_cast<double>(next() >> 11) * 0x1.0p-52 - 1.0; }
 

@@ -26,6 +26,7 @@
 //    nonfinite_state naming the step and the particle, never with silent NaN.
 #include <doctest/doctest.h>
 
+#include <edem/detail/splitmix64.hpp>
 #include <edem/edem.hpp>
 
 #include "../support/expect_error.hpp"
@@ -48,12 +49,7 @@ using lattice =
 /// splitmix64: deterministic with every standard library.
 struct rng {
   std::uint64_t s;
-  std::uint64_t next() {
-    std::uint64_t z = (s += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
+  std::uint64_t next() { return edem::detail::splitmix64_next(s); }
   double uniform(double lo, double hi) {
     return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53;
   }

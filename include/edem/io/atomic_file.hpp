@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "../detail/splitmix64.hpp"
+
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -37,11 +39,10 @@ inline std::string unique_temp_suffix() {
   seed ^= static_cast<std::uint64_t>(
       std::chrono::high_resolution_clock::now().time_since_epoch().count());
   const std::uint64_t n = counter.fetch_add(1, std::memory_order_relaxed);
-  // splitmix64 scramble so similar seeds still give unrelated-looking names.
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (n + 1);
-  z = (z ^ (z >> 30U)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27U)) * 0x94D049BB133111EBULL;
-  z ^= z >> 31U;
+  // splitmix64 scramble (the n+1-th number from state `seed`) so similar seeds still give
+  // unrelated-looking names.
+  const std::uint64_t z =
+      edem::detail::splitmix64_mix(seed + edem::detail::splitmix64_gamma * (n + 1));
   static constexpr char hex[] = "0123456789abcdef";
   std::string s(16, '0');
   for (std::size_t i = 0; i < 16; ++i) {

@@ -26,6 +26,7 @@
 #include "../concepts.hpp"
 #include "../detail/require.hpp"
 #include "../math/atan2.hpp"
+#include "detail/gradient_stiffness.hpp"
 
 #include <Eigen/Core>
 
@@ -113,10 +114,7 @@ struct basic_angular {
   template <class S, int D>
   static Eigen::Matrix<S, 3 * D, 3 * D> stiffness_matrix(const reference<S, D>& ref,
                                                          const std::array<vec<S, D>, 3>& x, S k) {
-    const auto m = measure(ref, x);
-    Eigen::Matrix<S, 3 * D, 1> g;
-    g << m.gradient[0], m.gradient[1], m.gradient[2];
-    return k * g * g.transpose();
+    return detail::gradient_stiffness<S, D>(measure(ref, x).gradient, k);
   }
 };
 

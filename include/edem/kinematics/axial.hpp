@@ -12,6 +12,7 @@
 
 #include "../concepts.hpp"
 #include "../detail/require.hpp"
+#include "detail/gradient_stiffness.hpp"
 
 #include <Eigen/Core>
 
@@ -73,10 +74,7 @@ struct axial {
   template <class S, int D>
   static Eigen::Matrix<S, 2 * D, 2 * D> stiffness_matrix(const reference<S, D>& ref,
                                                          const std::array<vec<S, D>, 2>& x, S k) {
-    const auto m = measure(ref, x);
-    Eigen::Matrix<S, 2 * D, 1> g;
-    g << m.gradient[0], m.gradient[1];
-    return k * g * g.transpose();
+    return detail::gradient_stiffness<S, D>(measure(ref, x).gradient, k);
   }
 };
 

@@ -34,6 +34,7 @@
 
 #include "../concepts.hpp"
 #include "../detail/require.hpp"
+#include "detail/gradient_stiffness.hpp"
 
 #include <Eigen/Core>
 
@@ -106,14 +107,12 @@ struct projected_component {
     return {ref.direction.dot(s), {-ref.direction, ref.direction}};
   }
 
-  /// k [n n^T, -n n^T; -n n^T, n n^T]: exact for all positions (d is linear in x).
+  /// k g g^T with g = (-n, n), i.e. k [n n^T, -n n^T; -n n^T, n n^T]: exact for all
+  /// positions (d is linear in x).
   template <class S, int D>
   static Eigen::Matrix<S, 2 * D, 2 * D> stiffness_matrix(const reference<S, D>& ref,
                                                          const std::array<vec<S, D>, 2>&, S k) {
-    const Eigen::Matrix<S, D, D> nn = k * ref.direction * ref.direction.transpose();
-    Eigen::Matrix<S, 2 * D, 2 * D> K;
-    K << nn, -nn, -nn, nn;
-    return K;
+    return gradient_stiffness<S, D>(std::array<vec<S, D>, 2>{-ref.direction, ref.direction}, k);
   }
 };
 
