@@ -42,7 +42,7 @@ TEST_CASE("fracture_event: two nodes for an axial model, to exact and default ob
   m.allow_unstable_dt();
   m.add<edem::spring<edem::axial, edem::trilinear>>({0, 1}, edem::paper::cn50<double>());
   exact_observer exact;
-  edem::fracture_recorder<double> wide;  // fracture_event<double>: three nodes
+  edem::fracture_recorder<double> wide;  // fracture_event<double, 5>: five nodes
   struct both {
     exact_observer* a;
     edem::fracture_recorder<double>* b;

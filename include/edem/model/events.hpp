@@ -19,9 +19,11 @@ namespace edem {
 
 /// One spring's fracture. `nodes` has room for N nodes, of which `arity` are valid: a model
 /// emits fracture_event<S, N> with N its largest kinematics arity (model::max_arity), and
-/// an observer may take fracture_event<S> (N = 3, enough for every kinematics of the
-/// library) or any N at least the model's: a smaller event converts to a larger one.
-template <class S, std::size_t N = 3>
+/// an observer may take fracture_event<S> (N = 5, enough for every kinematics of the
+/// library, frame_rotation's five nodes included) or any N at least the model's: a smaller
+/// event converts to a larger one. An observer whose event is narrower than the model's
+/// does not compile (model/fracture.hpp), rather than go unobserved.
+template <class S, std::size_t N = 5>
 struct fracture_event {
   std::size_t store = 0;           ///< index of the spring type in the model's spring list
   std::size_t spring = 0;          ///< index of the spring in its store (stays valid: tombstones)
@@ -49,12 +51,16 @@ struct fracture_event {
 /// Observes nothing; the step's observer calls compile away.
 struct null_observer {};
 
-/// Collects fracture events in the order they occur.
-template <class S>
+/// Collects fracture events in the order they occur, of any model whose springs have at
+/// most N nodes (5: every kinematics of the library, frame_rotation included; a model with
+/// wider springs fails to compile rather than go unobserved).
+template <class S, std::size_t N = 5>
 struct fracture_recorder {
-  std::vector<fracture_event<S>> events;
-  template <class Model>
-  void on_fracture(const Model&, const fracture_event<S>& e) {
+  std::vector<fracture_event<S, N>> events;
+  template <class Model, std::size_t M>
+  void on_fracture(const Model&, const fracture_event<S, M>& e) {
+    static_assert(M <= N, "edem::fracture_recorder<S, N>: the model's springs have more than N "
+                          "nodes; use fracture_recorder<S, Model::max_arity>");
     events.push_back(e);
   }
 };

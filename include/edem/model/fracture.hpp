@@ -78,6 +78,16 @@ void report_fractures(Model& model, Stores& stores,
   using target = typename fracture_links<std::tuple_size_v<Stores>>::target;
   using event = fracture_event<S, MaxArity>;
   constexpr bool observed = requires(event e) { observer.on_fracture(model, e); };
+  // an observer whose on_fracture takes a narrower event (fewer node slots than the
+  // model's springs have) would otherwise be skipped without a word
+  constexpr bool takes_narrower =
+      requires(fracture_event<S, 2> e) { observer.on_fracture(model, e); } ||
+      requires(fracture_event<S, 3> e) { observer.on_fracture(model, e); } ||
+      requires(fracture_event<S, 4> e) { observer.on_fracture(model, e); };
+  static_assert(observed || !takes_narrower,
+                "edem: the observer's on_fracture cannot take this model's fracture event: "
+                "take it as const Model::fracture_event_type& (fracture_event<S, "
+                "Model::max_arity>) or fracture_event<S> (5 nodes)");
   const auto report = [&](auto I, auto& st, std::size_t k, S deformation) {
     ++count;
     if constexpr (observed) {
