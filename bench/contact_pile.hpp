@@ -9,6 +9,7 @@
 // settle for `settle_time`; the jitter comes from a seeded splitmix64, so the packing is the
 // same bits on every run and compiler. Units SI throughout.
 
+#include <edem/detail/splitmix64.hpp>
 #include <edem/edem.hpp>
 
 #include <cmath>
@@ -78,12 +79,7 @@ inline pile_params pile_of(int n) {
 class splitmix64 {
  public:
   explicit splitmix64(std::uint64_t seed) : m_state(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (m_state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
+  std::uint64_t next() { return edem::detail::splitmix64_next(m_state); }
   /// Uniform in [-1, 1).
   double symmetric() { return static_cast<double>(next() >> 11) * 0x1.0p-52 - 1.0; }
 

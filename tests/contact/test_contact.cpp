@@ -99,6 +99,29 @@ TEST_CASE("contact: two particles collide head-on with the set restitution (m_ef
   }
 }
 
+TEST_CASE("contact: a mass changed after the list was built sets the damping of the next impact") {
+  // the effective mass and the dashpot are cached per pair and plane contact: a mass set
+  // between steps must reach them, or the restitution would follow the old mass (here the
+  // dashpot of m_eff = 0.5 kg against 0.83 kg: e = 0.6 would become about 0.67)
+  contact_model2 m(1e-5);
+  const index_t a = m.add_particle(edem::vec<double, 2>(-0.06, 0), 1.0);
+  const index_t b = m.add_particle(edem::vec<double, 2>(0.06, 0), 1.0);
+  m.enable_contact(contact_law(1e5, 0.6, 0.0), 0.05);  // a skin wide enough to list them apart
+  m.set_contact_radius(a, 0.05);
+  m.set_contact_radius(b, 0.05);
+  m.set_velocity(a, edem::vec<double, 2>(1, 0));
+  m.set_velocity(b, edem::vec<double, 2>(-1, 0));
+  for (int n = 0; n < 10; ++n) m.step();  // listed, not yet touching
+  REQUIRE(m.contacts().pairs().size() == 1);
+  REQUIRE(m.contacts().touching_pairs() == 0);
+  m.set_mass(b, 5.0);
+  m.set_velocity(b, edem::vec<double, 2>(-1, 0));
+  for (int n = 0; n < 6000; ++n) m.step();
+  const double v_rel = m.particles().velocity(b)[0] - m.particles().velocity(a)[0];
+  CHECK(m.contacts().touching_pairs() == 0);
+  CHECK(v_rel == doctest::Approx(0.6 * 2.0).epsilon(0.01));
+}
+
 TEST_CASE("contact: undamped Hertzian impact lasts the closed-form contact time") {
   const double kh = 1e7, v0 = 0.5, mass = 1.0;  // F = kh delta^1.5 [N]
   const auto [v_out, t] = bounce(contact_law(kh, 1.0, 0.0, edem::contact_normal::hertz), v0, 1e-6);
@@ -306,7 +329,7 @@ TEST_CASE("contact: the Verlet skin gives the same bits as a list rebuilt every 
   CHECK(with_skin.particles().v == no_skin.particles().v);
 }
 
-TEST_CASE("contact: an intact spring's nodes do not touch; after fracture they do") {
+TEST_CASE("contact: an intact spring's nodes do not touch, after fracture they do") {
   using fragile = edem::spring<edem::axial, edem::trilinear>;
   using model = edem::model<double, 2, edem::no_damping, edem::central_difference, fragile>;
   model m(1e-5);

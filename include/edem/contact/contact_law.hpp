@@ -68,11 +68,19 @@ struct normal_response {
   S damping;    ///< N s/m, normal dashpot coefficient (sets the tangential one)
 };
 
+/// The linear law's normal dashpot 2 zeta sqrt(m_eff kn) [N s/m] (it does not depend on the
+/// overlap, so the contact phase caches it per contact).
+template <class S>
+S linear_normal_damping(const contact_params<S>& p, S zeta, S m_eff) {
+  using std::sqrt;
+  return S(2) * zeta * sqrt(m_eff * p.kn);
+}
+
 template <class S>
 normal_response<S> normal_force(const contact_params<S>& p, S zeta, S m_eff, S delta, S vn) {
   using std::sqrt;
   if (p.normal == contact_normal::linear) {
-    const S c = S(2) * zeta * sqrt(m_eff * p.kn);
+    const S c = linear_normal_damping(p, zeta, m_eff);
     return {p.kn * delta - c * vn, p.kn, c};
   }
   const S root = sqrt(delta);

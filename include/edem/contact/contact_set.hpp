@@ -8,11 +8,11 @@
 /// Per step: (1) rebuild the Verlet list when a particle has moved more than skin/2 since
 /// the last build, when a spring has broken (the pair it joined may now touch) or when the
 /// setup changed; histories of pairs that stay in the list carry over. (2) Each listed pair
-/// computes its force from its own data only (in parallel), (3) the pair forces are added to
-/// a per-particle contact force in list order (serially), then each particle adds its planes'
-/// forces in plane order (in parallel over particles): the result does not depend on the
-/// thread count, and (4) the model adds that force to each block of particles with the body
-/// forces.
+/// computes its force from its own data only (in parallel), (3) each particle sums its
+/// pairs' forces in list order (an index of each particle's pairs is built with the list),
+/// then its planes' forces in plane order, in parallel over particles: the result does not
+/// depend on the thread count, and (4) the model adds that force to each block of particles
+/// with the body forces. The skin check of (1) is parallel too (an "any" over particles).
 
 #include "../detail/parallel.hpp"
 #include "../detail/require.hpp"
@@ -21,6 +21,7 @@
 #include "neighbor_grid.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -132,18 +133,12 @@ class contact_set {
       m_members_stale = true;
       m_stale = true;
     }
-    if (m_stale || broken != m_broken_seen || moved_past_half_skin(p)) build(p, stores, broken);
+    const int member_threads = m_members.size() >= min_pairs ? threads : 1;
+    if (m_stale || broken != m_broken_seen || moved_past_half_skin(p, member_threads))
+      build(p, stores, broken);
+    if (m_index_stale || m_force.size() != n * D) index_pairs(p);
     pair_forces(p, dt, m_pairs.size() >= min_pairs ? threads : 1);
-    m_force.assign(n * D, S(0));
-    for (std::size_t q = 0; q < m_pairs.size(); ++q) {
-      const auto i = static_cast<std::size_t>(m_pairs[q][0]);
-      const auto j = static_cast<std::size_t>(m_pairs[q][1]);
-      for (std::size_t k = 0; k < D; ++k) {
-        m_force[j * D + k] += m_pair_force[q * D + k];
-        m_force[i * D + k] -= m_pair_force[q * D + k];
-      }
-    }
-    plane_forces(p, dt, m_members.size() >= min_pairs ? threads : 1);
+    particle_forces(p, dt, member_threads);
   }
 
   /// Adds the contact forces of particles [b, e) to p.f.
@@ -164,7 +159,7 @@ class contact_set {
     }
     for (std::size_t a = 0; a < m_planes.size(); ++a)
       for (const index_t i : m_members) {
-        const S delta = plane_overlap(m_planes[a], p, i);
+        const S delta = plane_overlap(m_planes[a], radius(i), p.position(i));
         if (delta > S(0)) e += contact_energy(m_planes[a].params, delta, plane_history(a, i));
       }
     return e;
@@ -249,7 +244,12 @@ class contact_set {
     m_pair_force.assign(m_pairs.size() * D, S(0));
     m_radius.resize(std::max(m_radius.size(), n), S(0));
     rebuild_members();
+    m_index_stale = true;
   }
+
+  /// A particle's mass changed: the cached effective masses and dashpots are recomputed
+  /// before the next forces (the list itself stays).
+  void masses_changed() { m_index_stale = true; }
 
  private:
   template <class Put>
@@ -272,26 +272,32 @@ class contact_set {
     const S kt = c.tangential_stiffness_ratio * normal_force(c, S(0), S(1), delta, S(0)).stiffness;
     return normal_energy(c, delta) + kt * xi.squaredNorm() / S(2);
   }
-  S plane_overlap(const contact_plane<S, D>& pl, const particle_set<S, D>& p, index_t i) const {
-    return radius(i) - (p.position(i) - pl.point).dot(pl.normal);
+  /// Overlap of a sphere of radius r at x with the plane (> 0: touching) [m].
+  static S plane_overlap(const contact_plane<S, D>& pl, S r, const vector& x) {
+    return r - (x - pl.point).dot(pl.normal);
   }
   vector plane_history(std::size_t a, index_t i) const {
     return Eigen::Map<const vector>(m_plane_history.data() +
                                     (static_cast<std::size_t>(i) * m_planes.size() + a) * D);
   }
 
-  bool moved_past_half_skin(const particle_set<S, D>& p) const {
+  /// Whether any particle moved more than skin/2 since the list was built (an "any" over
+  /// the particles: the same answer on any thread count).
+  bool moved_past_half_skin(const particle_set<S, D>& p, [[maybe_unused]] int threads) const {
     const S limit = m_skin * m_skin / S(4);
-    for (const index_t i : m_members) {
+    const auto count = static_cast<std::ptrdiff_t>(m_members.size());
+    bool moved = false;
+    EDEM_OMP(omp parallel for num_threads(threads) schedule(static) reduction(|| : moved))
+    for (std::ptrdiff_t s = 0; s < count; ++s) {
+      const auto i = static_cast<std::size_t>(m_members[static_cast<std::size_t>(s)]);
       S d2 = S(0);
       for (std::size_t k = 0; k < D; ++k) {
-        const std::size_t r = static_cast<std::size_t>(i) * D + k;
-        const S d = p.x[r] - m_x_built[r];
+        const S d = p.x[i * D + k] - m_x_built[i * D + k];
         d2 += d * d;
       }
-      if (d2 > limit) return true;
+      moved = moved || d2 > limit;
     }
-    return false;
+    return moved;
   }
 
   template <class Stores>
@@ -346,10 +352,45 @@ class contact_set {
     m_pairs.swap(m_new_pairs);
     m_history.swap(m_new_history);
     m_pair_force.assign(m_pairs.size() * D, S(0));
+    m_index_stale = true;
     m_x_built = p.x;
     m_broken_seen = broken;
     m_stale = false;
     ++m_builds;
+  }
+
+  /// After a build, a restore or a mass change: each particle's pairs in list order
+  /// (counting sort by particle, q ascending) for particle_forces; per pair its effective
+  /// mass and (linear law) normal dashpot, per particle and plane the dashpot; the forces
+  /// zeroed (none stale on a particle that left the members).
+  void index_pairs(const particle_set<S, D>& p) {
+    const std::size_t n = p.mass.size();
+    m_incident_start.assign(n + 1, 0);
+    for (const auto& q : m_pairs) {
+      ++m_incident_start[static_cast<std::size_t>(q[0]) + 1];
+      ++m_incident_start[static_cast<std::size_t>(q[1]) + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i) m_incident_start[i + 1] += m_incident_start[i];
+    m_incident.resize(m_pairs.size() * 2);
+    m_fill.assign(m_incident_start.begin(), m_incident_start.end() - 1);
+    m_pair_meff.resize(m_pairs.size());
+    m_pair_damping.resize(m_pairs.size());
+    for (std::size_t q = 0; q < m_pairs.size(); ++q) {
+      const auto ii = static_cast<std::size_t>(m_pairs[q][0]);
+      const auto jj = static_cast<std::size_t>(m_pairs[q][1]);
+      m_incident[m_fill[ii]++] = q * 2;      // i: -F
+      m_incident[m_fill[jj]++] = q * 2 + 1;  // j: +F
+      m_pair_meff[q] = p.mass[ii] * p.mass[jj] / (p.mass[ii] + p.mass[jj]);
+      m_pair_damping[q] = linear_normal_damping(m_params, m_zeta, m_pair_meff[q]);
+    }
+    const std::size_t planes = m_planes.size();
+    m_plane_damping.assign(n * planes, S(0));
+    for (const index_t i : m_members)
+      for (std::size_t a = 0; a < planes; ++a)
+        m_plane_damping[static_cast<std::size_t>(i) * planes + a] = linear_normal_damping(
+            m_planes[a].params, m_plane_zeta[a], p.mass[static_cast<std::size_t>(i)]);
+    m_force.assign(n * D, S(0));
+    m_index_stale = false;
   }
 
   static std::uint64_t key(index_t a, index_t b) {
@@ -361,12 +402,16 @@ class contact_set {
   /// Force on the particle of a contact [N] from the normal n (from the other body to
   /// it), overlap delta, relative velocity u (of it against the other) and its tangential
   /// history xi, updated in place (Cundall-Strack; docs/contact.md section 2).
-  static vector contact_force(const contact_params<S>& c, S zeta, S m_eff, S delta, const vector& n,
-                              const vector& u, S dt, S* xi_data) {
+  /// c_linear: the linear law's normal dashpot for this m_eff (linear_normal_damping),
+  /// cached per pair and plane contact.
+  static vector contact_force(const contact_params<S>& c, S zeta, S m_eff, S c_linear, S delta,
+                              const vector& n, const vector& u, S dt, S* xi_data) {
     using std::sqrt;
     Eigen::Map<vector> xi(xi_data);
     const S un = u.dot(n);
-    const auto nr = normal_force(c, zeta, m_eff, delta, un);
+    const auto nr = c.normal == contact_normal::linear
+                        ? normal_response<S>{c.kn * delta - c_linear * un, c.kn, c_linear}
+                        : normal_force(c, zeta, m_eff, delta, un);
     const vector ut = u - un * n;
     // keep the spring in the tangent plane as the contact turns, with its length (squared
     // lengths: one square root; none for a new contact)
@@ -408,43 +453,71 @@ class contact_set {
       ++touching;
       using std::sqrt;
       const S dist = sqrt(d2);
-      const auto ii = static_cast<std::size_t>(i), jj = static_cast<std::size_t>(j);
-      const S m_eff = p.mass[ii] * p.mass[jj] / (p.mass[ii] + p.mass[jj]);
-      out = contact_force(m_params, m_zeta, m_eff, reach - dist, vector(d * (S(1) / dist)),
+      out = contact_force(m_params, m_zeta, m_pair_meff[q], m_pair_damping[q], reach - dist,
+                          vector(d * (S(1) / dist)),
                           vector(p.velocity(j) - p.velocity(i)), dt, m_history.data() + q * D);
     }
     m_touching_pairs = touching;
   }
 
-  /// Particle by particle (each adds its own planes' forces after its pairs', in plane
-  /// order: parallel over particles, the same bits on any thread count).
-  void plane_forces(const particle_set<S, D>& p, S dt, [[maybe_unused]] int threads) {
+  /// Particle by particle, in parallel: its pairs' forces in list order (the second
+  /// particle of a pair gets +F, the first -F), then its planes' in plane order; so the same
+  /// bits on any thread count.
+  void particle_forces(const particle_set<S, D>& p, S dt, [[maybe_unused]] int threads) {
     std::size_t touching = 0;
     const std::size_t planes = m_planes.size();
-    if (planes == 0) {
-      m_touching_planes = 0;
-      return;
-    }
     const auto count = static_cast<std::ptrdiff_t>(m_members.size());
+    // one thread: the pairs scattered in list order, the same sums as the gather below
+    // (each particle's contributions arrive in the same order) without its indirection
+    const bool scatter = threads <= 1;
+    if (scatter) {
+      for (const index_t i : m_members)
+        for (std::size_t k = 0; k < D; ++k) m_force[static_cast<std::size_t>(i) * D + k] = S(0);
+      for (std::size_t q = 0; q < m_pairs.size(); ++q) {
+        const auto i = static_cast<std::size_t>(m_pairs[q][0]);
+        const auto j = static_cast<std::size_t>(m_pairs[q][1]);
+        for (std::size_t k = 0; k < D; ++k) {
+          m_force[j * D + k] += m_pair_force[q * D + k];
+          m_force[i * D + k] -= m_pair_force[q * D + k];
+        }
+      }
+    }
     EDEM_OMP(omp parallel for num_threads(threads) schedule(static) reduction(+ : touching))
     for (std::ptrdiff_t s = 0; s < count; ++s) {
       const index_t i = m_members[static_cast<std::size_t>(s)];
       const auto ii = static_cast<std::size_t>(i);
-      const vector x = p.position(i);
-      const S r = m_radius[ii];
-      for (std::size_t a = 0; a < planes; ++a) {
-        const auto& pl = m_planes[a];
-        S* xi = m_plane_history.data() + (ii * planes + a) * D;
-        const S delta = r - (x - pl.point).dot(pl.normal);
-        if (!(delta > S(0))) {
-          for (std::size_t k = 0; k < D; ++k) xi[k] = S(0);  // apart: forgets its history
-          continue;
+      std::array<S, D> sum{};
+      if (scatter)
+        for (std::size_t k = 0; k < D; ++k) sum[k] = m_force[ii * D + k];
+      else
+        for (std::size_t e = m_incident_start[ii]; e < m_incident_start[ii + 1]; ++e) {
+          const std::size_t q = m_incident[e] >> 1;
+          const S* fq = m_pair_force.data() + q * D;
+          if (m_incident[e] & 1U) {
+            for (std::size_t k = 0; k < D; ++k) sum[k] += fq[k];
+          } else {
+            for (std::size_t k = 0; k < D; ++k) sum[k] -= fq[k];
+          }
         }
-        ++touching;
-        const vector f = contact_force(pl.params, m_plane_zeta[a], p.mass[ii], delta, pl.normal,
-                                       p.velocity(i), dt, xi);
-        for (std::size_t k = 0; k < D; ++k) m_force[ii * D + k] += f[static_cast<int>(k)];
+      if (planes > 0) {
+        const vector x = p.position(i);
+        const S r = m_radius[ii];
+        for (std::size_t a = 0; a < planes; ++a) {
+          const auto& pl = m_planes[a];
+          S* xi = m_plane_history.data() + (ii * planes + a) * D;
+          const S delta = plane_overlap(pl, r, x);
+          if (!(delta > S(0))) {
+            for (std::size_t k = 0; k < D; ++k) xi[k] = S(0);  // apart: forgets its history
+            continue;
+          }
+          ++touching;
+          const vector f =
+              contact_force(pl.params, m_plane_zeta[a], p.mass[ii], m_plane_damping[ii * planes + a],
+                            delta, pl.normal, p.velocity(i), dt, xi);
+          for (std::size_t k = 0; k < D; ++k) sum[k] += f[static_cast<int>(k)];
+        }
       }
+      for (std::size_t k = 0; k < D; ++k) m_force[ii * D + k] = sum[k];
     }
     m_touching_planes = touching;
   }
@@ -465,6 +538,13 @@ class contact_set {
   std::vector<S> m_history, m_new_history;  ///< per pair, D: tangential springs [m]
   std::vector<S> m_pair_force;              ///< per pair, D: force on the second particle [N]
   std::vector<S> m_force;                   ///< per particle, D: contact force [N]
+  /// per particle, its entries in m_incident: [start[i], start[i + 1])
+  std::vector<std::size_t> m_incident_start, m_fill;
+  std::vector<std::size_t> m_incident;  ///< 2 q + 1 (its pair q's second particle) or 2 q
+  std::vector<S> m_pair_meff;           ///< per pair, kg: m_i m_j / (m_i + m_j)
+  std::vector<S> m_pair_damping;        ///< per pair, N s/m: the linear law's normal dashpot
+  std::vector<S> m_plane_damping;       ///< per particle and plane, N s/m: the same
+  bool m_index_stale = true;            ///< index_pairs before the next forces
   std::vector<S> m_x_built;                 ///< positions at the last build
   std::vector<std::uint64_t> m_joined;      ///< pairs joined by an intact spring
   std::size_t m_broken_seen = 0;

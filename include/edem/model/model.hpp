@@ -402,6 +402,7 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
     m_particles.mass[k] = mass;
     m_particles.inv_mass[k] = S(1) / mass;
     m_dirty = true;
+    m_contact.masses_changed();
   }
   void check_particle(index_t i, const char* what) const {
     detail::check_particle(i, m_particles.size(), what);
