@@ -125,6 +125,54 @@ TEST_CASE("member 3-D: rotation springs' forces are the gradient of their energy
   check(edem::member_bending_z{});
 }
 
+TEST_CASE("member 3-D: the analytic gradient is the dual-number gradient of the same angle") {
+  // the reference: the formula of frame_rotation.hpp evaluated in forward-mode dual numbers
+  // (math/dual.hpp), an independent differentiation of the same angle
+  edem_physics::splitmix rng(77);
+  const auto u = [&](double lo, double hi) { return lo + (hi - lo) * (rng.symmetric() + 1) / 2; };
+  const auto check = [&]<int axis>(std::integral_constant<int, axis>) {
+    using K = edem::frame_rotation<axis>;
+    double worst = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+      std::array<v3, 5> rest = {v3(0, 0, 0), v3(-0.1, 0, 0), v3(-0.1, 0.1, 0), v3(0.1, 0, 0),
+                                v3(0, 0.1, 0)};
+      std::array<v3, 5> now;
+      for (std::size_t n = 0; n < 5; ++n)
+        now[n] = rest[n] + v3(u(-0.03, 0.03), u(-0.03, 0.03), u(-0.03, 0.03));
+      const auto ref = K::template reference_from<double, 3>(rest);
+      const auto m = K::template measure<double, 3>(ref, now);
+      using T = edem::detail::dual<double, 15>;
+      std::array<edem::detail::triple<T>, 5> xd;
+      for (std::size_t n = 0; n < 5; ++n)
+        for (std::size_t k = 0; k < 3; ++k)
+          xd[n][k] = T::variable(now[n][static_cast<Eigen::Index>(k)], n * 3 + k);
+      std::array<T, 9> r;
+      REQUIRE(edem::detail::frame_pair_rotation(xd, r));
+      const T angle = edem::detail::frame_angle<axis>(r, ref.r0);
+      CHECK(m.deformation == doctest::Approx(angle.v).epsilon(1e-13));
+      for (std::size_t n = 0; n < 5; ++n)
+        for (std::size_t k = 0; k < 3; ++k)
+          worst = std::max(worst, std::abs(m.gradient[n][static_cast<Eigen::Index>(k)] -
+                                           angle.d[n * 3 + k]));
+    }
+    CAPTURE(K::name);
+    CHECK(worst < 1e-11);  // the gradient is O(10 / m): rounding
+  };
+  check(std::integral_constant<int, 0>{});
+  check(std::integral_constant<int, 1>{});
+  check(std::integral_constant<int, 2>{});
+  // a half turn of frame b about frame a's axis: the bending angle about e3 is atan2(0, 0),
+  // which has no gradient; the spring gives no force (as the dual numbers do), not NaN
+  const std::array<v3, 5> rest = {v3(0, 0, 0), v3(-0.1, 0, 0), v3(-0.1, 0.1, 0), v3(0.1, 0, 0),
+                                  v3(0, 0.1, 0)};
+  std::array<v3, 5> turned = rest;
+  turned[4] = v3(0, -0.1, 0);
+  const auto ref = edem::member_bending_z::reference_from<double, 3>(rest);
+  const auto m = edem::member_bending_z::measure<double, 3>(ref, turned);
+  CHECK(m.deformation == 0.0);
+  for (const auto& g : m.gradient) CHECK(g.norm() == 0.0);
+}
+
 TEST_CASE("member 3-D: a rotation about one frame axis is measured exactly by that spring") {
   // frame a: e1 = +x, e2 = +y, e3 = +z; frame b starts aligned; rotate b's nodes about J
   const std::array<v3, 5> rest = {v3(0, 0, 0), v3(-0.2, 0, 0), v3(-0.2, 0.05, 0), v3(0.2, 0, 0),
@@ -169,6 +217,16 @@ TEST_CASE("member 3-D: a cantilever bends about both axes and twists as the clos
     CAPTURE(n);
     CHECK(dy == doctest::Approx(eb_y * discrete).epsilon(1e-6));
     CHECK(dz == doctest::Approx(eb_z * discrete).epsilon(1e-6));
+    // the calibration report says what the model does: its ratio, its springs' kb
+    const auto cal = edem::build::calibrate(s);
+    CHECK(dy == doctest::Approx(eb_y * cal.cantilever_ratio).epsilon(1e-6));
+    const auto& bz = m.springs<m3_bend_z>();
+    const auto& by = m.springs<m3_bend_y>();
+    CHECK(bz.params[0].k == doctest::Approx(cal.kb_z * E).epsilon(1e-14));
+    CHECK(by.params[0].k == doctest::Approx(cal.kb_y * E).epsilon(1e-14));
+    CHECK(m.springs<m3_twist>().params[0].k == doctest::Approx(cal.torsion).epsilon(1e-14));
+    CHECK(m.particles().mass[static_cast<std::size_t>(beam.orientation[0])] ==
+          doctest::Approx(cal.arm_mass_fraction * s.density * s.section.area * L).epsilon(1e-12));
     CHECK(dy == doctest::Approx(eb_y).epsilon(0.01));
     CHECK(dz == doctest::Approx(eb_z).epsilon(0.01));
     CHECK(std::abs(uy[static_cast<Eigen::Index>(m3_dof(tip, 2))]) < 1e-9 * dy);  // no coupling

@@ -139,6 +139,50 @@ S member_arm(const member_3d_spec<S>& s) {
   return S(10) * sqrt((s.section.iy + s.section.iz) / s.section.area);
 }
 
+/// The share of a segment's mass its orientation particle takes at arm [m]:
+/// (I_y + I_z) / (A arm^2), the segment's rotary inertia at the arm's radius. Throws unless
+/// it is below 1 (an arm longer than the section's polar radius of gyration).
+template <class S>
+S arm_mass_fraction(const section_3d<S>& section, S arm) {
+  const S f = (section.iy + section.iz) / (section.area * arm * arm);
+  edem::detail::require(f < S(1), "member orientation arm [m]", arm,
+                        "longer than the section's polar radius of gyration (its particle "
+                        "would need more than the segment's mass)");
+  return f;
+}
+
+/// What a member_3d_spec's spacing means in the paper's terms (docs/members_3d.md section 2):
+/// the springs add_member_3d adds, as the kb of K_s = kb E, and the discretisation error
+/// of that spacing on a cantilever.
+template <class S>
+struct member_3d_calibration {
+  S segment_length{};  ///< m, L = length / segments
+  S kb_y{};            ///< m^3, bending about local y: K = E I_y / L = kb_y E
+  S kb_z{};            ///< m^3, bending about local z: K = E I_z / L = kb_z E
+  S torsion{};         ///< N m / rad, G J / L
+  /// the chain's tip deflection under a tip load over Euler-Bernoulli's, clamped with
+  /// clamp_3d: 1 + 1 / (2 n^2), exact for the chain (tests/build/test_member_3d.cpp)
+  S cantilever_ratio{};
+  S arm{};                ///< m, the orientation arm (member_arm)
+  S arm_mass_fraction{};  ///< -, of each segment's mass on its orientation particle
+};
+
+template <class S>
+member_3d_calibration<S> calibrate(const member_3d_spec<S>& s) {
+  detail3d::validate(s);
+  const S n = static_cast<S>(s.segments);
+  const S length = (s.end - s.start).norm() / n;
+  const S arm = member_arm(s);
+  const S f = arm_mass_fraction(s.section, arm);
+  return {length,
+          s.section.iy / length,
+          s.section.iz / length,
+          s.shear_modulus * s.section.j / length,
+          S(1) + S(1) / (S(2) * n * n),
+          arm,
+          f};
+}
+
 template <class Axial, class Torsion, class BendY, class BendZ, class Model>
 member_3d add_member_3d(Model& m, const member_3d_spec<typename Model::scalar>& s) {
   using S = typename Model::scalar;

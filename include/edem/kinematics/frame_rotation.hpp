@@ -23,13 +23,16 @@
 /// Each is exactly the angle of a rotation about that one axis, and to second order the
 /// component of any small rotation. The same springs make a rigid (or, with a joint law,
 /// semi-rigid) corner between two members meeting at J at any angle: R0 holds the angle.
-/// The gradient comes from the formula by forward-mode dual numbers (math/dual.hpp), exact to
-/// rounding; a degenerate frame (zero-length segment, arm along the axis) gives no force.
+/// The gradient is analytic (reverse mode by hand through atan2, the two rows of R the
+/// angle needs and both frames: frame_angle_gradient); the same formula in forward-mode dual
+/// numbers (math/dual.hpp, frame_angle) is the tests' reference. A degenerate frame
+/// (zero-length segment, arm along the axis) gives no force.
 /// D = 3 only.
 
 #include "../concepts.hpp"
 #include "../detail/require.hpp"
 #include "../math/dual.hpp"
+#include "detail/gradient_stiffness.hpp"
 
 #include <Eigen/Core>
 
@@ -58,23 +61,44 @@ triple<T> minus3(const triple<T>& a, const triple<T>& b) {
   return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
 }
 
-/// Frame [e1 e2 e3] from an axis and an arm (any vector off the axis); false if degenerate.
+/// A segment frame [e1 e2 e3] with what its adjoint needs.
 template <class T>
-bool member_frame(const triple<T>& axis, const triple<T>& arm, std::array<triple<T>, 3>& e) {
+struct frame_parts {
+  std::array<triple<T>, 3> e;
+  triple<T> arm;
+  T along;  ///< arm . e1
+  T inv_u;  ///< 1 / |axis|
+  T inv_n;  ///< 1 / |arm's normal part|
+};
+
+/// The frame from an axis and an arm (any vector off the axis), with the parts kept for the
+/// adjoint; false if degenerate. T: a scalar or a dual number.
+template <class T>
+bool member_frame_parts(const triple<T>& axis, const triple<T>& arm, frame_parts<T>& f) {
   using std::sqrt;
   const T aa = dot3(axis, axis);
   if (!(value_of(aa) > 0)) return false;
-  const T inv_a = T(1) / sqrt(aa);
-  e[0] = {axis[0] * inv_a, axis[1] * inv_a, axis[2] * inv_a};
-  const T along = dot3(arm, e[0]);
-  const triple<T> normal = {arm[0] - along * e[0][0], arm[1] - along * e[0][1],
-                            arm[2] - along * e[0][2]};
+  f.inv_u = T(1) / sqrt(aa);
+  f.e[0] = {axis[0] * f.inv_u, axis[1] * f.inv_u, axis[2] * f.inv_u};
+  f.arm = arm;
+  f.along = dot3(arm, f.e[0]);
+  const triple<T> normal = {arm[0] - f.along * f.e[0][0], arm[1] - f.along * f.e[0][1],
+                            arm[2] - f.along * f.e[0][2]};
   const T nn = dot3(normal, normal);
   // an arm within ~1e-6 rad of the axis is degenerate (its direction is rounding noise)
   if (!(value_of(nn) > 1e-12 * value_of(dot3(arm, arm)))) return false;
-  const T inv_n = T(1) / sqrt(nn);
-  e[1] = {normal[0] * inv_n, normal[1] * inv_n, normal[2] * inv_n};
-  e[2] = cross3(e[0], e[1]);
+  f.inv_n = T(1) / sqrt(nn);
+  f.e[1] = {normal[0] * f.inv_n, normal[1] * f.inv_n, normal[2] * f.inv_n};
+  f.e[2] = cross3(f.e[0], f.e[1]);
+  return true;
+}
+
+/// Frame [e1 e2 e3] alone (member_frame_parts without the parts).
+template <class T>
+bool member_frame(const triple<T>& axis, const triple<T>& arm, std::array<triple<T>, 3>& e) {
+  frame_parts<T> f;
+  if (!member_frame_parts(axis, arm, f)) return false;
+  e = f.e;
   return true;
 }
 
@@ -99,6 +123,92 @@ T frame_angle(const std::array<T, 9>& r, const std::array<S, 9>& r0) {
   if constexpr (Axis == 0) return atan2(dr(2, 1) - dr(1, 2), dr(1, 1) + dr(2, 2));
   if constexpr (Axis == 1) return atan2(dr(0, 2) - dr(2, 0), dr(0, 0) + dr(2, 2));
   if constexpr (Axis == 2) return atan2(dr(1, 0) - dr(0, 1), dr(0, 0) + dr(1, 1));
+}
+
+/// Reverse mode through member_frame_parts: from g[i] = d(angle)/d(e_i) to the gradients
+/// with respect to the axis (g_axis) and the arm (g_arm).
+template <class S>
+void member_frame_adjoint(const frame_parts<S>& f, std::array<triple<S>, 3> g, triple<S>& g_axis,
+                          triple<S>& g_arm) {
+  const auto axpy = [](triple<S>& y, S a, const triple<S>& x) {
+    y[0] += a * x[0];
+    y[1] += a * x[1];
+    y[2] += a * x[2];
+  };
+  // e3 = e1 x e2
+  const triple<S> c1 = cross3(f.e[1], g[2]);
+  const triple<S> c2 = cross3(g[2], f.e[0]);
+  axpy(g[0], S(1), c1);
+  axpy(g[1], S(1), c2);
+  // e2 = n / |n|
+  triple<S> gn = g[1];
+  axpy(gn, -dot3(g[1], f.e[1]), f.e[1]);
+  gn = {gn[0] * f.inv_n, gn[1] * f.inv_n, gn[2] * f.inv_n};
+  // n = arm - (arm . e1) e1
+  g_arm = gn;
+  axpy(g_arm, -dot3(gn, f.e[0]), f.e[0]);
+  axpy(g[0], -dot3(f.e[0], gn), f.arm);
+  axpy(g[0], -f.along, gn);
+  // e1 = u / |u|
+  g_axis = g[0];
+  axpy(g_axis, -dot3(g[0], f.e[0]), f.e[0]);
+  g_axis = {g_axis[0] * f.inv_u, g_axis[1] * f.inv_u, g_axis[2] * f.inv_u};
+}
+
+/// The angle about axis `Axis` of dR = R R0^T at the nodes x = (J, A, QA, B, QB) and its
+/// gradient (analytic: the chain rule through atan2, R's two rows it needs, and both
+/// frames); false, with no gradient, if a frame is degenerate. The value is computed as
+/// frame_angle computes it; the gradient agrees with the dual-number one to rounding
+/// (tests/build/test_member_3d.cpp).
+template <int Axis, class S>
+bool frame_angle_gradient(const std::array<triple<S>, 5>& x, const std::array<S, 9>& r0,
+                          S& angle, std::array<triple<S>, 5>& grad) {
+  using std::atan2;
+  frame_parts<S> fa, fb;
+  if (!member_frame_parts(minus3(x[0], x[1]), minus3(x[2], x[0]), fa)) return false;
+  if (!member_frame_parts(minus3(x[3], x[0]), minus3(x[4], x[0]), fb)) return false;
+  constexpr std::size_t p = (Axis + 1) % 3, q = (Axis + 2) % 3;
+  std::array<S, 3> rp, rq;  // rows p and q of R = Fa^T Fb
+  for (std::size_t k = 0; k < 3; ++k) {
+    rp[k] = dot3(fa.e[p], fb.e[k]);
+    rq[k] = dot3(fa.e[q], fb.e[k]);
+  }
+  const auto dr = [&](const std::array<S, 3>& row, std::size_t j) {
+    return row[0] * r0[j * 3] + row[1] * r0[j * 3 + 1] + row[2] * r0[j * 3 + 2];
+  };
+  const S sn = dr(rq, p) - dr(rp, q);
+  const S cs = dr(rp, p) + dr(rq, q);
+  angle = atan2(sn, cs);
+  const S r2 = sn * sn + cs * cs;
+  if (!(r2 > S(0))) {  // a half turn about another axis: the angle has no gradient (as atan2's
+    for (auto& g : grad) g = {S(0), S(0), S(0)};  // dual: zero, not NaN)
+    return true;
+  }
+  const S w = S(1) / r2;
+  // d(angle)/d(r_pk) = alpha_k, d(angle)/d(r_qk) = beta_k
+  std::array<S, 3> alpha, beta;
+  for (std::size_t k = 0; k < 3; ++k) {
+    alpha[k] = w * (-cs * r0[q * 3 + k] - sn * r0[p * 3 + k]);
+    beta[k] = w * (cs * r0[p * 3 + k] - sn * r0[q * 3 + k]);
+  }
+  std::array<triple<S>, 3> ga{}, gb{};
+  for (std::size_t k = 0; k < 3; ++k)
+    for (std::size_t c = 0; c < 3; ++c) {
+      ga[p][c] += alpha[k] * fb.e[k][c];
+      ga[q][c] += beta[k] * fb.e[k][c];
+      gb[k][c] = alpha[k] * fa.e[p][c] + beta[k] * fa.e[q][c];
+    }
+  triple<S> ua, arm_a, ub, arm_b;
+  member_frame_adjoint(fa, ga, ua, arm_a);
+  member_frame_adjoint(fb, gb, ub, arm_b);
+  for (std::size_t c = 0; c < 3; ++c) {
+    grad[0][c] = ua[c] - arm_a[c] - ub[c] - arm_b[c];  // J
+    grad[1][c] = -ua[c];                              // A
+    grad[2][c] = arm_a[c];                            // QA
+    grad[3][c] = ub[c];                               // B
+    grad[4][c] = arm_b[c];                            // QB
+  }
+  return true;
 }
 
 }  // namespace detail
@@ -145,23 +255,17 @@ struct frame_rotation {
   static measurement<S, D, 5> measure(const reference<S, D>& ref,
                                       const std::array<vec<S, D>, 5>& x) {
     static_assert(D == 3, "edem::frame_rotation: 3-D members only (D == 3)");
-    using T = detail::dual<S, 15>;
-    std::array<detail::triple<T>, 5> xd;
-    for (std::size_t n = 0; n < 5; ++n)
-      for (std::size_t k = 0; k < 3; ++k)
-        xd[n][k] = T::variable(x[n][static_cast<Eigen::Index>(k)], n * 3 + k);
     measurement<S, D, 5> m;
-    std::array<T, 9> r;
-    if (!detail::frame_pair_rotation(xd, r)) {
+    std::array<detail::triple<S>, 5> g;
+    S angle = S(0);
+    if (!detail::frame_angle_gradient<Axis>(triples(x), ref.r0, angle, g)) {
       m.deformation = S(0);
-      for (auto& g : m.gradient) g.setZero();
+      for (auto& v : m.gradient) v.setZero();
       return m;
     }
-    const T angle = detail::frame_angle<Axis>(r, ref.r0);
-    m.deformation = angle.v;
+    m.deformation = angle;
     for (std::size_t n = 0; n < 5; ++n)
-      for (std::size_t k = 0; k < 3; ++k)
-        m.gradient[n][static_cast<Eigen::Index>(k)] = angle.d[n * 3 + k];
+      for (std::size_t k = 0; k < 3; ++k) m.gradient[n][static_cast<Eigen::Index>(k)] = g[n][k];
     return m;
   }
 
@@ -169,10 +273,7 @@ struct frame_rotation {
   template <class S, int D>
   static Eigen::Matrix<S, 5 * D, 5 * D> stiffness_matrix(const reference<S, D>& ref,
                                                          const std::array<vec<S, D>, 5>& x, S k) {
-    const auto m = measure(ref, x);
-    Eigen::Matrix<S, 5 * D, 1> g;
-    g << m.gradient[0], m.gradient[1], m.gradient[2], m.gradient[3], m.gradient[4];
-    return k * g * g.transpose();
+    return detail::gradient_stiffness<S, D>(measure(ref, x).gradient, k);
   }
 
  private:

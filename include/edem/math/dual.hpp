@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// Forward-mode dual numbers with N partial derivatives: a value and its gradient carried
-/// through + - * /, sqrt and atan2 by the chain rule. Kinematics whose deformation is a long
-/// formula of the node positions (kinematics/frame_rotation.hpp) write the formula once, as
-/// a template, and get the exact gradient (to rounding) from it instead of a hand-derived
-/// one; tests compare it with finite differences all the same.
+/// through + - * /, sqrt and atan2 by the chain rule. A long formula of node positions
+/// written once, as a template, gets its exact gradient (to rounding) from it: the tests use
+/// it as the reference for frame_rotation's hand-derived gradient
+/// (kinematics/frame_rotation.hpp, tests/build/test_member_3d.cpp), and a new kinematics
+/// can start from it before its gradient is derived by hand.
 
 #include <array>
 #include <cmath>
