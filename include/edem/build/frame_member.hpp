@@ -57,8 +57,10 @@
 /// the joint spring between `column.first()` and `sill.node_at(point)` (laws/frame_joint.hpp).
 /// A reused particle receives this member's tributary mass in addition to its own.
 ///
-/// Planar (D = 2) only, like the rotational spring. Errors are std::invalid_argument naming
-/// the offending value and what was expected.
+/// Planar (D = 2), like the rotational spring; the same chain in a 3-D model's plane, with
+/// 3-D bending and torsion springs, is add_frame_member_3d (build/planar_member_3d.hpp,
+/// which shares detail::frame_member_chain). Errors are std::invalid_argument naming the
+/// offending value and what was expected.
 
 #include "../detail/require.hpp"
 #include "../kinematics/angular.hpp"
@@ -190,21 +192,20 @@ std::vector<S> member_stations(const frame_member_spec<S>& spec, const vec<S, 2>
 
 }  // namespace detail
 
-/// Builds a frame member into model `m` (any edem::model<S, 2, ...> whose spring list
-/// contains `Normal` and `Rotational`; their laws' params must be constructible from one
-/// stiffness, `{k}`, as edem::linear's are). Throws std::invalid_argument on bad input.
-template <class Normal = spring<axial, linear>, class Rotational = spring<angular, linear>,
-          class Model>
-frame_member<typename Model::scalar> add_frame_member(
-    Model& m, const frame_member_spec<typename Model::scalar>& spec) {
+namespace detail {
+
+/// The chain of add_frame_member without its rotational springs: validation, stations,
+/// particles (at place(plane point), each with node_fraction of its tributary mass) and
+/// normal springs. The 2-D and the 3-D builders add their own bending springs to it.
+template <class Normal, class Model, class Place>
+frame_member<typename Model::scalar> frame_member_chain(
+    Model& m, const frame_member_spec<typename Model::scalar>& spec, const Place& place,
+    typename Model::scalar node_fraction) {
   using S = typename Model::scalar;
-  static_assert(Model::dim == 2,
-                "edem::build::add_frame_member: frame members are planar (D == 2)");
   using edem::detail::require;
   using edem::detail::require_positive;
   using edem::detail::show;
   using normal_params = typename Model::template store_type<Normal>::params_type;
-  using rotational_params = typename Model::template store_type<Rotational>::params_type;
 
   // ----- validation
   require(edem::detail::is_finite(spec.start), "frame member start [m]", spec.start,
@@ -240,10 +241,10 @@ frame_member<typename Model::scalar> add_frame_member(
     require(i >= 0 && i < m.particles().size(), what, i,
             "an existing particle index in [0, " + std::to_string(m.particles().size()) +
                 ") or no_node");
-    const S off = (m.particles().position(i) - at).norm();
+    const S off = (m.particles().position(i) - place(at)).norm();
     require(off <= spec.tolerance, what, i,
-            "a particle at " + show(at) + " (it is at " + show(m.particles().position(i)) + ", " +
-                show(off) + " m away)");
+            "a particle at " + show(place(at)) + " (it is at " + show(m.particles().position(i)) +
+                ", " + show(off) + " m away)");
   };
   check_reused(spec.start_node, spec.start, "frame member start_node");
   check_reused(spec.end_node, spec.end, "frame member end_node");
@@ -290,13 +291,12 @@ frame_member<typename Model::scalar> add_frame_member(
 
   // ----- particles
   const S A = out.section.area();
-  const S I = out.section.inertia();
   const S rho_A = spec.density * A;
   out.nodes.resize(n_nodes);
   for (std::size_t k = 0; k < n_nodes; ++k) {
     const S left = k > 0 ? st[k] - st[k - 1] : S(0);
     const S right = k + 1 < n_nodes ? st[k + 1] - st[k] : S(0);
-    const S mass = rho_A * (left + right) / S(2);
+    const S mass = rho_A * (left + right) / S(2) * node_fraction;
     const index_t reuse = k == 0 ? spec.start_node : (k + 1 == n_nodes ? spec.end_node : no_node);
     if (reuse != no_node) {
       m.add_mass(reuse, mass);  // a reused end particle gets the tributary mass
@@ -304,7 +304,7 @@ frame_member<typename Model::scalar> add_frame_member(
     } else {
       const vec<S, 2> pos =
           k + 1 == n_nodes ? vec<S, 2>(spec.end) : vec<S, 2>(spec.start + st[k] * out.axis);
-      out.nodes[k] = m.add_particle(pos, mass);
+      out.nodes[k] = m.add_particle(place(pos), mass);
     }
   }
   out.mass = rho_A * length;
@@ -317,9 +317,34 @@ frame_member<typename Model::scalar> add_frame_member(
     out.normal_springs.push_back(
         m.template add<Normal>({out.nodes[k], out.nodes[k + 1]}, normal_params{kn}));
   }
-  for (std::size_t k = 1; k + 1 < n_nodes; ++k) {
-    const S arms = (st[k] - st[k - 1]) + (st[k + 1] - st[k]);
-    const S ks = spec.kb > S(0) ? spec.kb * spec.moe : S(2) * spec.moe * I / arms;
+  return out;
+}
+
+/// Ks of the chain's interior node k (1 <= k < nodes - 1): kb MOE, or 2 E I / (L1 + L2).
+template <class S>
+S frame_member_ks(const frame_member<S>& c, const frame_member_spec<S>& spec, std::size_t k) {
+  const S arms = (c.stations[k] - c.stations[k - 1]) + (c.stations[k + 1] - c.stations[k]);
+  return spec.kb > S(0) ? spec.kb * spec.moe : S(2) * spec.moe * c.inertia() / arms;
+}
+
+}  // namespace detail
+
+/// Builds a frame member into model `m` (any edem::model<S, 2, ...> whose spring list
+/// contains `Normal` and `Rotational`; their laws' params must be constructible from one
+/// stiffness, `{k}`, as edem::linear's are). Throws std::invalid_argument on bad input.
+template <class Normal = spring<axial, linear>, class Rotational = spring<angular, linear>,
+          class Model>
+frame_member<typename Model::scalar> add_frame_member(
+    Model& m, const frame_member_spec<typename Model::scalar>& spec) {
+  using S = typename Model::scalar;
+  static_assert(Model::dim == 2,
+                "edem::build::add_frame_member: frame members are planar (D == 2); in 3-D use "
+                "add_frame_member_3d (build/planar_member_3d.hpp)");
+  using rotational_params = typename Model::template store_type<Rotational>::params_type;
+  frame_member<S> out =
+      detail::frame_member_chain<Normal>(m, spec, [](const vec<S, 2>& p) { return p; }, S(1));
+  for (std::size_t k = 1; k + 1 < out.nodes.size(); ++k) {
+    const S ks = detail::frame_member_ks(out, spec, k);
     out.ks.push_back(ks);
     out.rotational_springs.push_back(m.template add<Rotational>(
         {out.nodes[k - 1], out.nodes[k], out.nodes[k + 1]}, rotational_params{ks}));

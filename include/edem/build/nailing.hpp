@@ -32,6 +32,11 @@
 /// with the CN50 initial stiffness P1/D1 for linear studies, edem::trilinear with
 /// edem::paper::cn50() for the paper's nonlinear nails. Slip kinematics: s0 = 0 for the
 /// coincident particles, so the law sees the slip magnitude from the first step on.
+///
+/// **3-D models.** The positions are plane points: add_panel and add_frame_member_3d with a
+/// placement_3d (build/placement.hpp) return handles in plane coordinates, so the same call
+/// nails a panel in any plane of a 3-D model (slip works in 3-D: the nail resists slip in
+/// every direction, out of the plane too).
 
 #include "../detail/require.hpp"
 #include "../math/vector.hpp"
@@ -108,7 +113,8 @@ std::vector<nail<typename Model::scalar>> add_nails(
     const panel<typename Model::scalar>& sheet,
     const std::vector<const frame_member<typename Model::scalar>*>& members) {
   using S = typename Model::scalar;
-  static_assert(Model::dim == 2, "edem::build::add_nails: planar models only (D == 2)");
+  // positions are plane points: the handles (panel, frame_member) keep plane coordinates in
+  // 3-D as well (add_panel and add_frame_member_3d with a placement_3d)
   static_assert(Model::template store_type<NailSpring>::arity == 2,
                 "edem::build::add_nails: a nail spring joins two particles");
   using edem::detail::require;
@@ -167,6 +173,12 @@ std::vector<nail<typename Model::scalar>> add_nails(
                 " frame members (the nearest is " + show(nearest) + ", " + show(best) +
                 " m away): build the members with the nail positions as `through` points");
 
+    // the two particles must coincide in the model too (in 3-D: panel and members built in
+    // the same placement), or the nail would tie two distant particles together
+    const S apart = (m.particles().position(pn) - m.particles().position(fn)).norm();
+    require(apart <= tol, "nail position [m]", p,
+            "a point where the panel node and the frame node coincide (they are " + show(apart) +
+                " m apart in the model: build the panel and the members in the same placement)");
     out.push_back({pn, fn, which, 0, p});
   }
   // all positions resolved: only now touch the model, so a bad position adds nothing
@@ -178,7 +190,7 @@ std::vector<nail<typename Model::scalar>> add_nails(
 /// The same with the members as arguments: add_nails<nail>(m, at, law, sheet, column, sill).
 template <class NailSpring, class Model, class... Members>
 requires(sizeof...(Members) > 0 &&
-         (std::is_same_v<Members, frame_member<typename Model::scalar>> && ...))
+         (std::is_base_of_v<frame_member<typename Model::scalar>, Members> && ...))
     std::vector<nail<typename Model::scalar>> add_nails(
         Model& m, const std::vector<vec<typename Model::scalar, 2>>& positions,
         const typename Model::template store_type<NailSpring>::params_type& law,

@@ -65,13 +65,16 @@
 /// **Masses.** density x volume by tributary area: each cell gives rho t a b / 4 to each
 /// corner, so the panel's total mass is rho t width height exactly.
 ///
-/// Planar (D = 2). Errors are std::invalid_argument naming the value and what was expected.
+/// Planar: in a 2-D model, or in a 3-D model in a plane given by a placement_3d
+/// (build/placement.hpp), as a membrane. Errors are std::invalid_argument naming the value
+/// and what was expected.
 
 #include "../detail/require.hpp"
 #include "../kinematics/axial.hpp"
 #include "../laws/linear.hpp"
 #include "../math/vector.hpp"
 #include "frame_member.hpp"
+#include "placement.hpp"
 
 #include <algorithm>
 #include <array>
@@ -245,12 +248,13 @@ std::vector<S> grid_lines(S lo, S hi, std::vector<S> keys, S cell, S tol) {
 
 }  // namespace detail
 
-/// Builds a panel lattice into model `m` (any edem::model<S, 2, ...> whose spring list
-/// contains `Normal`, a 2-node spring whose law's params are built from one stiffness {k}).
-template <class Normal = spring<axial, linear>, class Model>
-panel<typename Model::scalar> add_panel(Model& m, const panel_spec<typename Model::scalar>& spec) {
+namespace detail {
+
+/// The builder of add_panel; `place` maps a plane point to the model's coordinates.
+template <class Normal, class Model, class Place>
+panel<typename Model::scalar> build_panel(Model& m, const panel_spec<typename Model::scalar>& spec,
+                                          const Place& place) {
   using S = typename Model::scalar;
-  static_assert(Model::dim == 2, "edem::build::add_panel: panels are planar (D == 2)");
   using edem::detail::require;
   using edem::detail::require_positive;
   using edem::detail::show;
@@ -317,7 +321,7 @@ panel<typename Model::scalar> add_panel(Model& m, const panel_spec<typename Mode
   out.nodes.resize(mass.size());
   for (int j = 0; j <= ny; ++j)
     for (int i = 0; i <= nx; ++i)
-      out.nodes[nid(i, j)] = m.add_particle(out.node_position(i, j), mass[nid(i, j)]);
+      out.nodes[nid(i, j)] = m.add_particle(place(out.node_position(i, j)), mass[nid(i, j)]);
   out.mass = spec.density * spec.thickness * spec.width * spec.height;
 
   // ----- springs: edges (sum of the adjacent cells' halves), then diagonals
@@ -350,6 +354,30 @@ panel<typename Model::scalar> add_panel(Model& m, const panel_spec<typename Mode
       out.cell_diagonals.push_back({d0, d1});
     }
   return out;
+}
+
+}  // namespace detail
+
+/// Builds a panel lattice into model `m` (any edem::model<S, 2, ...> whose spring list
+/// contains `Normal`, a 2-node spring whose law's params are built from one stiffness {k}).
+template <class Normal = spring<axial, linear>, class Model>
+requires(Model::dim == 2) panel<typename Model::scalar> add_panel(
+    Model& m, const panel_spec<typename Model::scalar>& spec) {
+  return detail::build_panel<Normal>(m, spec, [](const vec<typename Model::scalar, 2>& p) {
+    return p;
+  });
+}
+
+/// The same lattice in a 3-D model, in the plane `where` (the handle keeps plane
+/// coordinates: node_at, node_position, xs and ys are in the plane). A membrane: it has no
+/// stiffness out of its plane; add_plate_springs (build/plate.hpp) gives it bending and twist.
+template <class Normal = spring<axial, linear>, class Model>
+requires(Model::dim == 3) panel<typename Model::scalar> add_panel(
+    Model& m, const panel_spec<typename Model::scalar>& spec,
+    const placement_3d<typename Model::scalar>& where) {
+  where.validate();
+  return detail::build_panel<Normal>(
+      m, spec, [&where](const vec<typename Model::scalar, 2>& p) { return where.at(p); });
 }
 
 }  // namespace edem::build

@@ -83,12 +83,15 @@
 #include "../build/frame_member.hpp"
 #include "../build/nailing.hpp"
 #include "../build/panel.hpp"
+#include "../build/planar_member_3d.hpp"
+#include "../build/plate.hpp"
 #include "../damping/particle_viscous.hpp"
 #include "../detail/parallel.hpp"
 #include "../detail/require.hpp"
 #include "../integrators/central_difference.hpp"
 #include "../kinematics/angular.hpp"
 #include "../kinematics/axial.hpp"
+#include "../kinematics/frame_rotation.hpp"
 #include "../kinematics/local_axes.hpp"
 #include "../kinematics/slip.hpp"
 #include "../laws/bearing.hpp"
@@ -221,6 +224,13 @@ struct shear_wall_params {
   /// roof weight tributary to this wall, for ground-motion runs). It adds inertia only: no
   /// gravity load is applied (the 2-D wall model has none), so P-delta is not modelled.
   double top_mass = 0;
+  // ----- the wall in a 3-D model (basic_shear_wall<Law, 3>; the planar wall ignores these)
+  /// Pa, the members' shear modulus (torsion); 0: MOE / 16, EN 338:2016's G_mean =
+  /// E_0,mean / 16 for softwood
+  double member_shear_modulus = 0;
+  /// Pa, the panel's modulus in out-of-plane bending (build/plate.hpp); 0: the lattice's own
+  /// in-plane modulus (no constant beyond G; assumption, it has no effect in the plane)
+  double panel_bending_modulus = 0;
 };
 
 /// One curve sample.
@@ -267,6 +277,8 @@ inline const char* wall_member_name(std::size_t member) {
 /// A frame joint of the wall: which column end, where.
 struct shear_wall_joint {
   edem::frame_joint springs;  ///< axial and shear spring indices
+  /// 3-D wall: the out-of-plane shear spring (joint_shear store); npos in the planar wall
+  std::size_t shear_out_of_plane = std::numeric_limits<std::size_t>::max();
   std::size_t bearing = 0;    ///< index of the column end's bearing spring
   index_t frame_node;         ///< sill or beam particle
   index_t column_node;        ///< column end particle
@@ -289,24 +301,37 @@ struct shear_wall_result;
 /// laws/hysteresis.hpp on the same CN50 envelope, for reversed cyclic and earthquake runs.
 /// Any law of the Law concept works with its own parameters: basic_shear_wall<my_law>(p,
 /// my_law::params<double>{...}).
-template <class NailLaw = trilinear>
+template <class NailLaw = trilinear, int D = 2>
 class basic_shear_wall {
+  static_assert(D == 2 || D == 3, "edem::specimens::basic_shear_wall: D is 2 or 3");
+
  public:
   using S = double;
+  static constexpr int dim = D;
   using nail_law = NailLaw;
   using nail_params = typename NailLaw::template params<S>;
   using normal = spring<axial, linear>;
-  using rotational = spring<angular, linear>;
+  using rotational = spring<angular, linear>;  ///< the planar wall's bending springs
+  using twist = spring<member_torsion, linear>;      ///< 3-D: torsion and plate twist
+  using bend_y = spring<member_bending_y, linear>;   ///< 3-D: bending out of the plane
+  using bend_z = spring<member_bending_z, linear>;   ///< 3-D: the members' in-plane bending
   using nail_spring = spring<slip, NailLaw>;
   using joint_axial = spring<axial_component, tension_only<trilinear>>;
   using joint_shear = spring<shear_component, linear>;
   using bearing_spring = spring<axial_component, bearing>;
   using tie_rod_spring = spring<axial, tension_only<linear>>;
-  using model_type =
+  using model_type = std::conditional_t<
+      D == 2,
       edem::model<S, 2, particle_viscous, central_difference, normal, rotational, nail_spring,
-                  joint_axial, joint_shear, bearing_spring, tie_rod_spring>;
+                  joint_axial, joint_shear, bearing_spring, tie_rod_spring>,
+      edem::model<S, 3, particle_viscous, central_difference, normal, twist, bend_y, bend_z,
+                  nail_spring, joint_axial, joint_shear, bearing_spring, tie_rod_spring>>;
   using joints_type = edem::frame_joints<model_type, joint_axial, joint_shear>;
+  /// The members' handle: the planar chain, or in 3-D the chain with its orientation parts.
+  using member_type =
+      std::conditional_t<D == 2, build::frame_member<S>, build::planar_member_3d<S>>;
   using v2 = vec<S, 2>;
+  using vector = vec<S, D>;
 
   /// The wall with the default nail parameters (CN50, D3 = params.nail_d3).
   explicit basic_shear_wall(const shear_wall_params& p)
@@ -335,10 +360,12 @@ class basic_shear_wall {
   [[nodiscard]] const std::vector<build::nail<S>>& nails() const { return m_nails; }
   [[nodiscard]] const std::vector<shear_wall_joint>& joints() const { return m_joints; }
   [[nodiscard]] const build::panel<S>& panel() const { return m_panel; }
-  [[nodiscard]] const build::frame_member<S>& left_column() const { return m_left; }
-  [[nodiscard]] const build::frame_member<S>& right_column() const { return m_right; }
-  [[nodiscard]] const build::frame_member<S>& sill() const { return m_sill; }
-  [[nodiscard]] const build::frame_member<S>& beam() const { return m_beam; }
+  [[nodiscard]] const member_type& left_column() const { return m_left; }
+  [[nodiscard]] const member_type& right_column() const { return m_right; }
+  [[nodiscard]] const member_type& sill() const { return m_sill; }
+  [[nodiscard]] const member_type& beam() const { return m_beam; }
+  /// 3-D: the panel's plate springs (build/plate.hpp); empty in 2-D.
+  [[nodiscard]] const build::plate& plate_springs() const { return m_plate; }
   [[nodiscard]] index_t node_a() const { return m_a; }
   /// The loaded corner's particle on the right (the second tie-rod's).
   [[nodiscard]] index_t node_b() const { return m_b; }
@@ -435,10 +462,12 @@ class basic_shear_wall {
   struct recorder {
     basic_shear_wall* wall;
     const std::function<void(const basic_shear_wall&, const shear_wall_failure&)>* cb;
-    void on_fracture(const model_type&, const fracture_event<S>& e) { wall->fracture(e, *cb); }
+    void on_fracture(const model_type&, const typename model_type::fracture_event_type& e) {
+      wall->fracture(e, *cb);
+    }
   };
 
-  void fracture(const fracture_event<S>& e,
+  void fracture(const typename model_type::fracture_event_type& e,
                 const std::function<void(const basic_shear_wall&, const shear_wall_failure&)>& cb) {
     shear_wall_failure f;
     if (e.store == model_type::template store_index<nail_spring>) {
@@ -513,7 +542,14 @@ class basic_shear_wall {
       s.density = p.timber_density;
       s.spacing = p.member_spacing;
       s.through = build::points_on_segment<S>(a, b, m_nail_points);
-      return build::add_frame_member<normal, rotational>(m_model, s);
+      if constexpr (D == 2) {
+        return build::add_frame_member<normal, rotational>(m_model, s);
+      } else {
+        edem::detail::require_non_negative("shear wall member shear modulus [Pa]",
+                                           p.member_shear_modulus);
+        const S g = p.member_shear_modulus > 0 ? p.member_shear_modulus : p.moe / 16;
+        return build::add_frame_member_3d<normal, twist, bend_y, bend_z>(m_model, s, m_plane, g);
+      }
     };
     m_sill = member(lo, br);
     m_beam = member(tl, hi);
@@ -529,7 +565,15 @@ class basic_shear_wall {
     ps.density = p.panel_density;
     ps.cell = p.cell;
     ps.through = m_nail_points;
-    m_panel = build::add_panel<normal>(m_model, ps);
+    if constexpr (D == 2) {
+      m_panel = build::add_panel<normal>(m_model, ps);
+    } else {
+      m_panel = build::add_panel<normal>(m_model, ps, m_plane);
+      edem::detail::require_non_negative("shear wall panel bending modulus [Pa]",
+                                         p.panel_bending_modulus);
+      m_plate = build::add_plate_springs<bend_y, twist>(
+          m_model, m_panel, {p.panel_bending_modulus, p.panel_bending_modulus});
+    }
 
     m_nails = build::add_nails<nail_spring>(m_model, m_nail_points, m_nail, m_panel, m_sill, m_beam,
                                             m_left, m_right);
@@ -553,16 +597,37 @@ class basic_shear_wall {
       m_bearing = edem::paper::compression_side(
           edem::paper::c120<S>(p.embedment_extend ? continuation::extend : continuation::hold));
     }
-    auto joint = [&](const build::frame_member<S>& frame, const v2& at, index_t column_node,
-                     const v2& axis, const char* name) {
+    auto joint = [&](const member_type& frame, const v2& at, index_t column_node,
+                     const v2& axis_in_plane, const char* name) {
       const index_t fn = frame.node_at(at);
       edem::detail::require(fn != build::no_node, "shear wall joint point [m]", at,
                             "a particle of the sill / beam");
       shear_wall_joint j;
-      j.springs = m_joint_builder.add(fn, column_node, axis, p.clamp, {p.joint_shear_stiffness});
-      const v2 s0 = m_model.particles().position(column_node) - m_model.particles().position(fn);
+      const vector axis = direction(axis_in_plane);
+      const vector s0 =
+          m_model.particles().position(column_node) - m_model.particles().position(fn);
+      if constexpr (D == 2) {
+        j.springs = m_joint_builder.add(fn, column_node, axis, p.clamp, {p.joint_shear_stiffness});
+      } else {
+        // the clamp's shear in the plane and out of it, the same linear stiffness; all three
+        // components break together
+        const vector across = direction(v2(-axis_in_plane[1], axis_in_plane[0]));
+        const vector normal_dir = m_plane.normal();
+        const std::size_t a = m_model.template add<joint_axial>(
+            {fn, column_node}, p.clamp, local_axes::axial<S, D>(axis, s0));
+        const std::size_t in = m_model.template add<joint_shear>(
+            {fn, column_node}, {p.joint_shear_stiffness},
+            local_axes::shear<S, D>(axis, across, s0));
+        const std::size_t out = m_model.template add<joint_shear>(
+            {fn, column_node}, {p.joint_shear_stiffness},
+            local_axes::shear<S, D>(axis, normal_dir, s0));
+        j.springs = m_joint_builder.link(a, in);
+        j.shear_out_of_plane = out;
+        m_model.template link_fracture<joint_axial, joint_shear>(a, out);
+        m_model.template link_fracture<joint_shear, joint_shear>(in, out);
+      }
       j.bearing = m_model.template add<bearing_spring>({fn, column_node}, m_bearing,
-                                                       local_axes::axial<S, 2>(axis, s0));
+                                                       local_axes::axial<S, D>(axis, s0));
       j.frame_node = fn;
       j.column_node = column_node;
       j.x = at[0];
@@ -577,15 +642,18 @@ class basic_shear_wall {
     m_joint_failed.assign(m_joints.size(), false);
 
     for (const index_t i : m_sill.nodes) m_model.fix(i);
+    if constexpr (D == 3)
+      for (const index_t i : m_sill.orientation) m_model.fix(i);  // the whole sill is fixed
 
     m_a = p.load_at_column_top ? m_left.last() : m_beam.first();
     m_b = p.load_at_column_top ? m_right.last() : m_beam.last();
     m_tie_left = hold_down(m_a);
     if (p.tie_rod_right) m_tie_right = hold_down(m_b);
     if (p.loading_rod) {
-      m_load_point = m_model.add_particle(v2(p.rod_length, p.height), p.rod_point_mass);
+      m_load_point = m_model.add_particle(point(p.rod_length, p.height), p.rod_point_mass);
       m_rod = m_model.template add<normal>({m_a, m_load_point}, {p.rod_stiffness});
       m_model.fix(m_load_point, 1);
+      if constexpr (D == 3) m_model.fix(m_load_point, 2);
       if (p.drive) {
         m_model.prescribe(m_load_point, 0, p.drive);
       } else {
@@ -608,22 +676,35 @@ class basic_shear_wall {
   /// The tie-rod on column top `top`: a roller at its height, or a tension-only rod from a
   /// fixed anchor straight below it (returns the rod's spring index, npos for the roller).
   std::size_t hold_down(index_t top) {
-    const v2 at = m_model.particles().position(top);
+    const vector at = m_model.particles().position(top);
     if (m_p.tie_rod == wall_tie_rod::roller) {
       m_model.add_roller(top, 1, at[1], roller_side::below_max);
       return npos;
     }
-    const index_t anchor = m_model.add_particle(v2(at[0], m_p.tie_rod_anchor_y), 1.0);
+    const index_t anchor = m_model.add_particle(point(at[0], m_p.tie_rod_anchor_y), 1.0);
     m_model.fix(anchor);
     return m_model.template add<tie_rod_spring>({anchor, top}, {tie_rod_stiffness()});
   }
 
+  /// The model's position of plane point (x, y) (3-D: in the plane z = 0).
+  static vector point(S x, S y) {
+    if constexpr (D == 2) {
+      return v2(x, y);
+    } else {
+      return vector(x, y, S(0));
+    }
+  }
+  /// The model's direction of plane direction d.
+  static vector direction(const v2& d) { return point(d[0], d[1]); }
+
   shear_wall_params m_p;
   nail_params m_nail;
+  build::placement_3d<S> m_plane{};  ///< 3-D: the wall's plane (x-y through the origin)
+  build::plate m_plate{};
   model_type m_model;
   joints_type m_joint_builder;
   std::vector<vec<S, 2>> m_nail_points;
-  build::frame_member<S> m_sill, m_beam, m_left, m_right;
+  member_type m_sill, m_beam, m_left, m_right;
   build::panel<S> m_panel;
   std::vector<build::nail<S>> m_nails;
   std::vector<std::size_t> m_nail_of_spring;
@@ -643,6 +724,9 @@ class basic_shear_wall {
 
 /// The paper's wall: trilinear (monotonic-envelope) nails.
 using shear_wall = basic_shear_wall<trilinear>;
+/// The same wall built in a 3-D model, in the plane z = 0 (members with orientation
+/// particles, the panel a membrane with plate springs, joints with an out-of-plane shear).
+using shear_wall_3d = basic_shear_wall<trilinear, 3>;
 
 /// The recorded test.
 struct shear_wall_result {
@@ -688,21 +772,25 @@ inline characteristic_values evaluate(const shear_wall_result& r, const shear_wa
 /// Builds the wall with the nail law `NailLaw` (its parameters given, or the default CN50),
 /// drives it to params.max_displacement and records the curve and the failure sequence.
 /// `on_sample` / `on_failure` (optional) see every sample / failure as it happens.
-template <class NailLaw = trilinear>
+template <class NailLaw = trilinear, int D = 2>
 shear_wall_result run_shear_wall(
     const shear_wall_params& p, const typename NailLaw::template params<double>& nail,
-    const std::function<void(const basic_shear_wall<NailLaw>&, const shear_wall_sample&)>&
+    // type_identity: D is not deduced from the callbacks (a lambda is no std::function), so
+    // run_shear_wall<Law>(p, nail, [](const auto&, ...) {}) takes D = 2
+    const std::type_identity_t<
+        std::function<void(const basic_shear_wall<NailLaw, D>&, const shear_wall_sample&)>>&
         on_sample = {},
-    const std::function<void(const basic_shear_wall<NailLaw>&, const shear_wall_failure&)>&
+    const std::type_identity_t<
+        std::function<void(const basic_shear_wall<NailLaw, D>&, const shear_wall_failure&)>>&
         on_failure = {}) {
-  basic_shear_wall<NailLaw> wall(p, nail);
+  basic_shear_wall<NailLaw, D> wall(p, nail);
   shear_wall_result r;
   r.dt = wall.dt();
   r.stable_dt = wall.stable_dt();
   r.dt_reduced = wall.dt_reduced();
   r.particles = wall.particle_count();
   r.nails = wall.nails().size();
-  auto record = [&](const basic_shear_wall<NailLaw>& w, const shear_wall_sample& s) {
+  auto record = [&](const basic_shear_wall<NailLaw, D>& w, const shear_wall_sample& s) {
     r.time.push_back(s.time);
     r.displacement.push_back(s.displacement);
     r.angle.push_back(s.angle);
