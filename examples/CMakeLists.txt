@@ -46,7 +46,7 @@ if(TARGET shear_wall)
 endif()
 
 # The house of examples/house_collapse.cpp at its defaults: it must collapse and write its
-# outputs (a few minutes on 2 cores; docs/members_3d.md section 4).
+# outputs (about 20 s on 2 cores; docs/members_3d.md section 4).
 if(TARGET house_collapse)
   add_test(NAME demo.house_collapse
     COMMAND house_collapse --out "${PROJECT_BINARY_DIR}/results/house_collapse")

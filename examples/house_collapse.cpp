@@ -114,6 +114,7 @@ struct house {
   std::vector<int> member_kind;  // 0 column, 1 beam
   std::vector<index_t> floor_nodes, roof_nodes, base_nodes;
   std::vector<std::size_t> brace_count;  // per storey
+  eb::member_3d_calibration<double> column_calibration{}, beam_calibration{};
   explicit house(double dt) : model(dt, {0.0}) {}
 };
 
@@ -198,6 +199,7 @@ std::unique_ptr<house> build_house(const house_options& o) {
         auto s =
             spec(grid(i, j, level), grid(i, j, level + 1), v3(1, 0, 0), o.column_segments, 0.105);
         const auto c = eb::add_member_3d<rod, twist, bend_y, bend_z>(m, s);
+        hp->column_calibration = eb::calibrate(s);
         hp->members.push_back(c);
         hp->member_kind.push_back(0);
         column_top[{i, j, level}] = end_of(c, true);
@@ -223,6 +225,7 @@ std::unique_ptr<house> build_house(const house_options& o) {
           auto s = spec(grid(i0, j0, level + 1), grid(i1, j1, level + 1), v3(0, 0, 1),
                         o.beam_segments, 0.18);
           const auto b = eb::add_member_3d<rod, twist, bend_y, bend_z>(m, s);
+          hp->beam_calibration = eb::calibrate(s);
           hp->members.push_back(b);
           hp->member_kind.push_back(1);
           add_joint(m, column_top[{i0, j0, level}], end_of(b, false), o);
@@ -450,6 +453,13 @@ int run(int argc, char** argv) {
   std::printf("house: %d particles, %zu springs, %zu wall braces (storey 1: %zu), dt = %.3g s\n",
               m.particles().size(), springs, h.brace_count[0] + h.brace_count[1], h.brace_count[0],
               dt);
+  // the members' springs in the paper's terms, and what their spacing costs a cantilever
+  for (const auto& [name, c] : {std::pair{"columns", h.column_calibration},
+                                std::pair{"beams", h.beam_calibration}})
+    std::printf("house: %s: segments %.3f m, kb_y %.3g m^3, kb_z %.3g m^3, G J / L %.3g N m/rad, "
+                "cantilever deflection %.3f x Euler-Bernoulli, arms %.3f m (%.1f %% of the mass)\n",
+                name, c.segment_length, c.kb_y, c.kb_z, c.torsion, c.cantilever_ratio, c.arm,
+                100 * c.arm_mass_fraction);
 
   // 1. gravity to rest, heavily damped (alpha = 20/s is near critical for the sway modes)
   m.set_damping({20.0});
