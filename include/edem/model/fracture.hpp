@@ -79,15 +79,16 @@ void report_fractures(Model& model, Stores& stores,
   using event = fracture_event<S, MaxArity>;
   constexpr bool observed = requires(event e) { observer.on_fracture(model, e); };
   // an observer whose on_fracture takes a narrower event (fewer node slots than the
-  // model's springs have) would otherwise be skipped without a word
-  constexpr bool takes_narrower =
-      requires(fracture_event<S, 2> e) { observer.on_fracture(model, e); } ||
-      requires(fracture_event<S, 3> e) { observer.on_fracture(model, e); } ||
-      requires(fracture_event<S, 4> e) { observer.on_fracture(model, e); };
-  static_assert(observed || !takes_narrower,
-                "edem: the observer's on_fracture cannot take this model's fracture event: "
-                "take it as const Model::fracture_event_type& (fracture_event<S, "
-                "Model::max_arity>) or fracture_event<S> (5 nodes)");
+  // model's springs have) would otherwise be skipped without a word. Probed only when the
+  // model's event does not fit: probing a valid observer whose on_fracture is a template
+  // with a deduced return type would instantiate its body with events it never gets.
+  // A 2-node event converts to every wider one, so it finds a 3- or 4-node observer too.
+  if constexpr (!observed) {
+    static_assert(!requires(fracture_event<S, 2> e) { observer.on_fracture(model, e); },
+                  "edem: the observer's on_fracture cannot take this model's fracture event: "
+                  "take it as const Model::fracture_event_type& (fracture_event<S, "
+                  "Model::max_arity>) or fracture_event<S> (5 nodes)");
+  }
   const auto report = [&](auto I, auto& st, std::size_t k, S deformation) {
     ++count;
     if constexpr (observed) {
