@@ -274,8 +274,12 @@ EDEM_PARALLEL_NAMESPACE_BEGIN  // the step differs with OpenMP (detail/parallel.
     store_mass(k, mass);
   }
   /// Marks the derived data (damping coefficients, stable-dt check, assembly data) stale,
-  /// for callers that changed state through detail::model_access.
-  void invalidate() { m_dirty = true; }
+  /// for callers that changed state through detail::model_access (the contact phase's
+  /// cached effective masses too).
+  void invalidate() {
+    m_dirty = true;
+    m_contact.masses_changed();
+  }
 
   // ----- access -----------------------------------------------------------------------
 
