@@ -2,11 +2,17 @@
 // The plywood-sheathed shear wall built in a 3-D model and kept in its plane
 // (basic_shear_wall<Law, 3>: build/planar_member_3d.hpp, build/plate.hpp): it must give the
 // planar wall's curve (specimens/shear_wall.hpp), an independent model of the same wall.
+#include "../physics/physics_util.hpp"
+
 #include <doctest/doctest.h>
 
+#include <edem/model/model_access.hpp>
 #include <edem/specimens/shear_wall.hpp>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -114,12 +120,12 @@ TEST_CASE("3-D shear wall: kept in its plane, the load curve is the planar wall'
   for (const auto& [x, y] : {std::pair{ca.Pmax, cb.Pmax}, std::pair{ca.Py, cb.Py},
                              std::pair{ca.Pu, cb.Pu}, std::pair{ca.P0, cb.P0}})
     CHECK(y == doctest::Approx(x).epsilon(0.01));
-  // the same nails fail, each at its planar drive within 1 %
+  // the same nails (and joints) fail, each at its planar drive within 1 %
   REQUIRE(b.failures.size() == a.failures.size());
   double shift = 0;
   for (const auto& fa : a.failures) {
     const auto fb = std::find_if(b.failures.begin(), b.failures.end(),
-                                 [&](const auto& f) { return f.id == fa.id; });
+                                 [&](const auto& f) { return f.id == fa.id && f.is_nail == fa.is_nail; });
     REQUIRE(fb != b.failures.end());
     CHECK(fb->displacement == doctest::Approx(fa.displacement).epsilon(0.01));
     shift = std::max(shift, std::abs(fb->displacement - fa.displacement));
@@ -127,4 +133,59 @@ TEST_CASE("3-D shear wall: kept in its plane, the load curve is the planar wall'
   MESSAGE("Pmax " << ca.Pmax << " N planar, " << cb.Pmax << " N in 3-D; largest shift of a nail "
                   "failure " << shift * 1e6 << " um of drive");
   CHECK(b.failures.front().id == a.failures.front().id);
+  CHECK(b.failures.front().is_nail == a.failures.front().is_nail);
+}
+
+TEST_CASE("3-D shear wall: stable out of its plane, but for the pinned members' arm rotations") {
+  // K = -df/dx by central differences on every coordinate no support holds (the supports
+  // read from the model's own setup description). Out of the plane the wall must resist
+  // every motion (plate springs, joints, the beam's guide) except one per pinned member:
+  // its orientation particles turning rigidly about its axis (docs/members_3d.md section 5).
+  shear_wall_3d w(wall_3d_case());
+  auto& m = w.model();
+  std::vector<std::size_t> held;
+  edem::detail::model_access::describe_setup(m, [&](char kind, edem::index_t i, int k, double) {
+    if (kind == 'f' || kind == 'p') held.push_back(edem_physics::flat_dof<3>(i, k));
+  });
+  m.prepare();
+  const auto free = edem_physics::free_dofs(m.particles().x.size(), held);
+  const Eigen::MatrixXd K = edem_physics::fd_stiffness(m, free, 1e-7);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (K + K.transpose()));
+  const Eigen::VectorXd& lambda = eig.eigenvalues();
+  const double largest = lambda[lambda.size() - 1];
+  // the expected free modes, written independently of K: member a's orientation particles
+  // turned rigidly about its axis (through its first node), in free coordinates, unit
+  const std::array members = {&w.left_column(), &w.right_column(), &w.beam()};
+  Eigen::MatrixXd turn = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(free.size()), 3);
+  for (std::size_t a = 0; a < members.size(); ++a) {
+    const auto& mem = *members[a];
+    const auto& pt = m.particles();
+    const edem::vec<double, 3> base = pt.position(mem.nodes.front());
+    const edem::vec<double, 3> t = (pt.position(mem.nodes.back()) - base).normalized();
+    for (const auto q : mem.orientation) {
+      const edem::vec<double, 3> move = t.cross(pt.position(q) - base);
+      for (int k = 0; k < 3; ++k) {
+        const auto it = std::find(free.begin(), free.end(), edem_physics::flat_dof<3>(q, k));
+        REQUIRE(it != free.end());
+        turn(it - free.begin(), static_cast<Eigen::Index>(a)) = move[k];
+      }
+    }
+    turn.col(static_cast<Eigen::Index>(a)).normalize();
+    // a free mode of the model: no force from the turn
+    CHECK((K * turn.col(static_cast<Eigen::Index>(a))).norm() <= 1e-9 * largest);
+  }
+  // and the only ones: the eigenvectors of the near-zero eigenvalues lie in their span
+  const Eigen::MatrixXd basis = turn.householderQr().householderQ() *
+                                Eigen::MatrixXd::Identity(turn.rows(), 3);
+  int zero_modes = 0;
+  for (Eigen::Index r = 0; r < lambda.size(); ++r) {
+    if (lambda[r] > 1e-9 * largest) break;
+    ++zero_modes;
+    const Eigen::VectorXd v = eig.eigenvectors().col(r);
+    CHECK((basis.transpose() * v).norm() >= 1 - 1e-6);
+  }
+  MESSAGE(zero_modes << " free modes; the next eigenvalue is " << lambda[zero_modes] / largest
+                     << " of the largest");
+  CHECK(zero_modes == 3);
+  CHECK(lambda[zero_modes] >= 1e-7 * largest);
 }

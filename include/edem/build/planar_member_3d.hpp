@@ -24,7 +24,8 @@
 /// add_member_3d, with 2 G J / (L1 + L2) and 2 E I_y / (L1 + L2) at interior nodes.
 ///
 /// **Planar motion stays planar.** With the particles and arms in the plane, every force
-/// of a motion in the plane lies in the plane (the out-of-plane angles are exactly zero),
+/// of a motion in the plane lies in the plane (the out-of-plane angles are zero: exactly in
+/// a coordinate plane, to rounding in any other),
 /// so such a member moves as the planar one with 1 % of its mass moved onto the arms. A
 /// member whose end nodes are only pinned (no rotational spring to the next member) keeps
 /// one free mode, the rigid rotation of its arms about its own axis; fix the arms (or add

@@ -28,7 +28,8 @@
 /// are not a validated plate element.
 ///
 /// **In the plane they do nothing.** A panel deformed only in its plane keeps every frame's
-/// local z along the normal, so both angles are exactly zero and the springs add no force:
+/// local z along the normal, so both angles are zero (exactly in a coordinate plane, to
+/// rounding in any other) and the springs add no force:
 /// the in-plane response is the membrane's alone (the 3-D shear wall test checks this
 /// against the 2-D wall).
 ///

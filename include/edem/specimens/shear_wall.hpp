@@ -38,7 +38,10 @@
 ///   The two components then reproduce the paper's pentalinear joint spring, except that the
 ///   compression side survives a tension fracture of the clamp.
 ///
-/// **Supports and load.** Every sill particle is fixed (sill fixed to the base). Node A is
+/// **Supports and load.** Every sill particle is fixed (sill fixed to the base); in 3-D the
+/// beam's axis particles are also held in the wall's plane (z), as the out-of-plane guides of
+/// a racking rig hold a wall's top (an assumption: the paper's planar model has no out of
+/// plane; without the guide the 3-D wall turns freely about the sill). Node A is
 /// the beam's particle at the top-left corner (the test rig loads and holds the wall's top
 /// beam; `load_at_column_top` uses the left column's top particle instead). The load is
 /// applied at A through an extra normal spring (the loading rod) from a loading point placed
@@ -642,8 +645,13 @@ class basic_shear_wall {
     m_joint_failed.assign(m_joints.size(), false);
 
     for (const index_t i : m_sill.nodes) m_model.fix(i);
-    if constexpr (D == 3)
+    if constexpr (D == 3) {
       for (const index_t i : m_sill.orientation) m_model.fix(i);  // the whole sill is fixed
+      // the beam guided in the wall's plane: without it the wall is a mechanism out of its
+      // plane, hinged along the sill (the column feet and the panel's nailed bottom edge are
+      // pins on one line; the loading rod holds the top along x only)
+      for (const index_t i : m_beam.nodes) m_model.fix(i, 2);
+    }
 
     m_a = p.load_at_column_top ? m_left.last() : m_beam.first();
     m_b = p.load_at_column_top ? m_right.last() : m_beam.last();
