@@ -122,6 +122,32 @@ TEST_CASE("contact: a mass changed after the list was built sets the damping of 
   CHECK(v_rel == doctest::Approx(0.6 * 2.0).epsilon(0.01));
 }
 
+TEST_CASE("contact: a mass changed in flight sets the damping of its next ground impact") {
+  // the plane contact's dashpot is cached per particle and plane: with the 1 kg dashpot on
+  // 5 kg the damping ratio would be 1/sqrt(5) of the set one and e = 0.6 would become 0.80
+  contact_model3 m(1e-5);
+  const index_t p = m.add_particle(vec3(0, 0, 0.06), 1.0);
+  // a skin wide enough that the list is not rebuilt (which refreshes the caches) before
+  // the impact: 10 mm to fall, half the skin 25 mm
+  m.enable_contact(contact_law(1e5, 0.6, 0.0), 0.05);
+  m.set_contact_radius(p, 0.05);
+  m.add_contact_plane(vec3(0, 0, 0), vec3(0, 0, 1), contact_law(1e5, 0.6, 0.0));
+  m.set_velocity(p, vec3(0, 0, -1));
+  for (int n = 0; n < 10; ++n) m.step();  // the caches are built, not yet touching
+  REQUIRE(m.contacts().touching_planes() == 0);
+  const auto builds = m.contacts().builds();
+  m.set_mass(p, 5.0);
+  bool touched = false;
+  for (int n = 0; n < 200000 && !(touched && m.contacts().touching_planes() == 0); ++n) {
+    m.step();
+    touched = touched || m.contacts().touching_planes() > 0;
+  }
+  REQUIRE(touched);
+  CHECK(m.contacts().builds() == builds);
+  CHECK(m.contacts().touching_planes() == 0);
+  CHECK(m.particles().velocity(p)[2] == doctest::Approx(0.6).epsilon(0.01));
+}
+
 TEST_CASE("contact: undamped Hertzian impact lasts the closed-form contact time") {
   const double kh = 1e7, v0 = 0.5, mass = 1.0;  // F = kh delta^1.5 [N]
   const auto [v_out, t] = bounce(contact_law(kh, 1.0, 0.0, edem::contact_normal::hertz), v0, 1e-6);
