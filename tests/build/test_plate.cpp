@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace {
@@ -170,4 +171,17 @@ TEST_CASE("plate: a uniform twist and a cylinder along y store the energies of t
   const double cyl_expected = ey * t * t * t / 12 * kappa * kappa / 2 * W * (H - b);
   CHECK(cyl_b == doctest::Approx(cyl_expected).epsilon(1e-5));
   CHECK(cyl_t < 1e-6 * cyl_b);  // no twist
+}
+
+TEST_CASE("plate: a panel one cell across is refused, naming the side") {
+  for (const bool narrow_in_x : {true, false}) {
+    plate_model m(1e-6);
+    auto s = plate_panel_spec();
+    (narrow_in_x ? s.width : s.height) = 0.1;  // one cell of 0.1 m
+    const auto sheet = edem::build::add_panel<plate_rod>(m, s, plate_where());
+    CAPTURE(narrow_in_x);
+    CHECK_THROWS_WITH_AS(
+        (edem::build::add_plate_springs<plate_bend, plate_twist>(m, sheet, {})),
+        doctest::Contains(narrow_in_x ? "cells along x" : "cells along y"), std::invalid_argument);
+  }
 }

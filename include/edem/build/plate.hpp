@@ -72,23 +72,25 @@ plate add_plate_springs(Model& m, const panel<typename Model::scalar>& sheet,
   edem::detail::require_non_negative("plate modulus_x [Pa]", spec.modulus_x);
   edem::detail::require_non_negative("plate modulus_y [Pa]", spec.modulus_y);
   const int nx = sheet.nx(), ny = sheet.ny();
-  require(nx >= 2 && ny >= 2, "plate: panel cells along x", nx,
+  require(nx >= 2 && ny >= 2, nx < 2 ? "plate: panel cells along x" : "plate: panel cells along y",
+          nx < 2 ? nx : ny,
           "at least 2 cells along each side (got " + std::to_string(nx) + " x " +
               std::to_string(ny) + ")");
   const S t = sheet.thickness;
   const S t3 = t * t * t;
-  // the lattice's own uniaxial moduli (cell-averaged: the cells of a panel may differ)
+  // the lattice's own uniaxial moduli (averaged over the cells by area: the cells of a
+  // panel may differ)
   S ex = spec.modulus_x, ey = spec.modulus_y;
   if (ex == S(0) || ey == S(0)) {
-    S sx = S(0), sy = S(0);
+    S sx = S(0), sy = S(0), area = S(0);
     for (const auto& c : sheet.cells) {
       const auto mem = lattice_membrane_of(c);
-      sx += mem.ex_t() / t;
-      sy += mem.ey_t() / t;
+      sx += mem.ex_t() / t * c.a * c.b;
+      sy += mem.ey_t() / t * c.a * c.b;
+      area += c.a * c.b;
     }
-    const auto n = static_cast<S>(sheet.cells.size());
-    if (ex == S(0)) ex = sx / n;
-    if (ey == S(0)) ey = sy / n;
+    if (ex == S(0)) ex = sx / area;
+    if (ey == S(0)) ey = sy / area;
   }
   const S g = sheet.shear_modulus;
   const auto at = [](const std::vector<S>& v, int k) { return v[static_cast<std::size_t>(k)]; };
