@@ -55,6 +55,15 @@ if(TARGET house_collapse)
             -P ${PROJECT_SOURCE_DIR}/tests/specimens/check_house_collapse.cmake)
   set_tests_properties(demo.house_collapse PROPERTIES LABELS demo FIXTURES_SETUP demo_house)
   set_tests_properties(demo.house_collapse.outputs PROPERTIES LABELS demo FIXTURES_REQUIRED demo_house)
+  # the same house with its walls as nailed plywood panels (--walls nailed)
+  add_test(NAME demo.house_collapse.nailed
+    COMMAND house_collapse --walls nailed --out "${PROJECT_BINARY_DIR}/results/house_collapse_nailed")
+  add_test(NAME demo.house_collapse.nailed.outputs
+    COMMAND ${CMAKE_COMMAND} -DOUT=${PROJECT_BINARY_DIR}/results/house_collapse_nailed -DWALLS=nailed
+            -P ${PROJECT_SOURCE_DIR}/tests/specimens/check_house_collapse.cmake)
+  set_tests_properties(demo.house_collapse.nailed PROPERTIES LABELS demo FIXTURES_SETUP demo_house_nailed)
+  set_tests_properties(demo.house_collapse.nailed.outputs PROPERTIES LABELS demo
+                       FIXTURES_REQUIRED demo_house_nailed)
 endif()
 
 # demo.resume.<example>: a killed and resumed run of a reduced case gives the same files as an

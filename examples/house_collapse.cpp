@@ -14,9 +14,11 @@
 // rotational springs (torsion and the two bending axes) with a trilinear moment law; the
 // four break together (fracture links). Column feet are anchored by the S-HD20 hold-down
 // (Table 2) to fixed points and stand on the ground, a contact plane. Nailed plywood walls
-// on some lines (an asymmetric plan) are equivalent diagonal braces whose law is the
-// load-drift curve of edem's own 2-D shear wall (README, apparent angle), per metre of
-// wall, with the pinched hysteresis; floors and roof are stiff diaphragms (elastic
+// on some lines (an asymmetric plan) are by default equivalent diagonal braces whose law is
+// the load-drift curve of edem's own 2-D shear wall (README, apparent angle), per metre of
+// wall, with the pinched hysteresis; `--walls nailed` builds them instead as plywood panels
+// in their planes (lattice and plate springs) nailed to the columns and beams by groups of
+// CN50 nails (docs/members_3d.md section 4); floors and roof are stiff diaphragms (elastic
 // diagonals) carrying their masses. Gravity first, to rest, then the two components.
 // Contact: every particle of a member's interior and the columns' joint nodes carry a
 // contact radius, so falling members land on the ground and on each other.
@@ -79,9 +81,11 @@ using joint_twist = edem::spring<edem::member_torsion, edem::trilinear>;
 using joint_bend_y = edem::spring<edem::member_bending_y, edem::trilinear>;
 using joint_bend_z = edem::spring<edem::member_bending_z, edem::trilinear>;
 using wall_brace = edem::spring<edem::axial, edem::trilinear_with<edem::slip_pinching>>;
+// --walls nailed: a group of CN50 nails between a panel node and a member node
+using nail_group = edem::spring<edem::slip, edem::trilinear_with<edem::slip_pinching>>;
 using house_model =
     edem::model<double, 3, edem::mass_proportional, edem::central_difference, rod, twist, bend_y,
-                bend_z, fastener, joint_twist, joint_bend_y, joint_bend_z, wall_brace>;
+                bend_z, fastener, joint_twist, joint_bend_y, joint_bend_z, wall_brace, nail_group>;
 
 /// The settings of a run (each a command-line option).
 struct house_options {
@@ -95,6 +99,7 @@ struct house_options {
   double vtk_every_s = 0.1, sample_ms = 10.0, dt = 0.0;
   double contact_radius = 0.25;              // m, of every member axis node
   int seed = 1, column_segments = 4, beam_segments = 3;
+  bool nailed_walls = false;  // --walls nailed: plywood panels nailed to the members
 };
 
 /// One end of a member at a joint: its own particle, and the frame nodes for the rotational
@@ -113,7 +118,10 @@ struct house {
   std::vector<eb::member_3d> members;
   std::vector<int> member_kind;  // 0 column, 1 beam
   std::vector<index_t> floor_nodes, roof_nodes, base_nodes;
-  std::vector<std::size_t> brace_count;  // per storey
+  std::vector<std::size_t> brace_count;  // per storey (the walls' count with --walls nailed)
+  std::size_t nail_groups = 0;
+  std::vector<std::array<index_t, 2>> panel_edges;  // --walls nailed: the lattices' edges
+  double nails = 0;  // CN50 nails the groups stand for
   eb::member_3d_calibration<double> column_calibration{}, beam_calibration{};
   explicit house(double dt) : model(dt, {0.0}) {}
 };
@@ -151,6 +159,80 @@ edem::trilinear::params<double> brace_law(double w, double h) {
   const auto d = [&](double angle) { return angle * h * w / L; };
   const auto N = [&](double P) { return P * per_m * L / w; };
   return {d(g1), N(5.10e3), d(g2), N(11.48e3), d(g3), N(0.8 * 11.48e3)};
+}
+
+/// --walls nailed: the wall bay between two columns as a plywood panel in its plane (8.9 mm,
+/// G 0.5 GPa, 550 kg/m^3: the paper's wall, shear_wall_params), a lattice whose grid lines
+/// pass through the members' axis nodes, with plate springs out of its plane, nailed around
+/// its edge to the columns, the beam above and the beam below (on the ground storey, to fixed
+/// points: the foundation sill). Each nail spring stands for the CN50 nails at the paper's
+/// 150 mm spacing along its share of the edge: the CN50 envelope (Table 1) with its loads
+/// times their count, and the pinched hysteresis. One sheet per bay, no middle stud.
+void add_nailed_wall(house& h, const house_options& o, const v3& origin, const v3& along,
+                     const eb::member_3d& left, const eb::member_3d& right,
+                     const eb::member_3d& top, const eb::member_3d* bottom) {
+  auto& m = h.model;
+  const double spacing = 0.150;  // m, the paper's wall: nails every 150 mm at most
+  eb::panel_spec<double> ps;
+  ps.width = o.bay;
+  ps.height = o.storey;
+  ps.thickness = 0.0089;
+  ps.shear_modulus = 0.5e9;
+  ps.density = 550;
+  ps.cell = std::max(o.bay, o.storey);  // the cells are the members' segments (through)
+  for (std::size_t k = 0; k < top.nodes.size(); ++k)
+    ps.through.push_back({o.bay * static_cast<double>(k) / static_cast<double>(top.nodes.size() - 1), 0.0});
+  for (std::size_t k = 0; k < left.nodes.size(); ++k)
+    ps.through.push_back({0.0, o.storey * static_cast<double>(k) / static_cast<double>(left.nodes.size() - 1)});
+  const eb::placement_3d<double> where{origin, along, v3(0, 0, 1)};
+  const auto sheet = eb::add_panel<rod>(m, ps, where);
+  eb::add_plate_springs<bend_y, twist>(m, sheet, {});
+  for (const auto* edges : {&sheet.horizontal_springs, &sheet.vertical_springs})
+    for (const std::size_t k : *edges) h.panel_edges.push_back(m.springs<rod>().nodes[k]);
+  const int nx = sheet.nx(), ny = sheet.ny();
+  const auto law = [&](double length) {
+    const double n = length / spacing;
+    auto p = edem::paper::cn50<double>();
+    p.p1 *= n;
+    p.p2 *= n;
+    p.p3 *= n;
+    h.nails += n;
+    return p;
+  };
+  const auto nail = [&](int i, int j, index_t frame, double length) {
+    const index_t q = sheet.node(i, j);
+    const double apart = (m.particles().position(q) - m.particles().position(frame)).norm();
+    if (apart > 1e-9)
+      throw std::logic_error("house_collapse: a wall panel node is " + std::to_string(apart) +
+                             " m from its member node");
+    m.add<nail_group>({q, frame}, law(length));
+    ++h.nail_groups;
+  };
+  // each edge node's share of its edge (half the cells on either side along it)
+  const auto share = [&](const std::vector<double>& v, std::size_t k) {
+    return (k > 0 ? (v[k] - v[k - 1]) / 2 : 0.0) + (k + 1 < v.size() ? (v[k + 1] - v[k]) / 2 : 0.0);
+  };
+  for (int j = 0; j <= ny; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    nail(0, j, left.nodes[k], share(sheet.ys, k));
+    nail(nx, j, right.nodes[k], share(sheet.ys, k));
+  }
+  for (int i = 0; i <= nx; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    // the corners: on the columns' end nodes (above), and the beams' share along the edge
+    const index_t at_top = (i == 0 || i == nx) ? (i == 0 ? left.last() : right.last()) : top.nodes[k];
+    nail(i, ny, at_top, share(sheet.xs, k));
+    index_t at_bottom;
+    if (i == 0 || i == nx) {
+      at_bottom = i == 0 ? left.first() : right.first();
+    } else if (bottom) {
+      at_bottom = bottom->nodes[k];
+    } else {
+      at_bottom = m.add_particle(m.particles().position(sheet.node(i, 0)), 1.0);
+      m.fix(at_bottom);
+    }
+    nail(i, 0, at_bottom, share(sheet.xs, k));
+  }
 }
 
 std::unique_ptr<house> build_house(const house_options& o) {
@@ -193,6 +275,8 @@ std::unique_ptr<house> build_house(const house_options& o) {
   }
   std::map<std::array<int, 3>, member_end> column_top, column_foot;
   std::map<std::array<int, 3>, index_t> top_node;
+  std::map<std::array<int, 3>, std::size_t> column_index;  // into hp->members
+  std::map<std::array<int, 4>, std::size_t> beam_index;    // (level, dir, line, bay)
   for (int level = 0; level < 2; ++level)
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
@@ -200,6 +284,7 @@ std::unique_ptr<house> build_house(const house_options& o) {
             spec(grid(i, j, level), grid(i, j, level + 1), v3(1, 0, 0), o.column_segments, 0.105);
         const auto c = eb::add_member_3d<rod, twist, bend_y, bend_z>(m, s);
         hp->column_calibration = eb::calibrate(s);
+        column_index[{i, j, level}] = hp->members.size();
         hp->members.push_back(c);
         hp->member_kind.push_back(0);
         column_top[{i, j, level}] = end_of(c, true);
@@ -226,6 +311,7 @@ std::unique_ptr<house> build_house(const house_options& o) {
                         o.beam_segments, 0.18);
           const auto b = eb::add_member_3d<rod, twist, bend_y, bend_z>(m, s);
           hp->beam_calibration = eb::calibrate(s);
+          beam_index[{level, dir, line, k}] = hp->members.size();
           hp->members.push_back(b);
           hp->member_kind.push_back(1);
           add_joint(m, column_top[{i0, j0, level}], end_of(b, false), o);
@@ -253,11 +339,21 @@ std::unique_ptr<house> build_house(const house_options& o) {
   for (const auto& w : walls) {
     const int i0 = w.dir == 0 ? w.bay : w.line, j0 = w.dir == 0 ? w.line : w.bay;
     const int i1 = w.dir == 0 ? w.bay + 1 : w.line, j1 = w.dir == 0 ? w.line : w.bay + 1;
+    ++hp->brace_count[static_cast<std::size_t>(w.level)];
+    if (o.nailed_walls) {
+      const auto& left = hp->members[column_index[{i0, j0, w.level}]];
+      const auto& right = hp->members[column_index[{i1, j1, w.level}]];
+      const auto& top = hp->members[beam_index[{w.level, w.dir, w.line, w.bay}]];
+      const eb::member_3d* bottom =
+          w.level == 0 ? nullptr : &hp->members[beam_index[{w.level - 1, w.dir, w.line, w.bay}]];
+      add_nailed_wall(*hp, o, grid(i0, j0, w.level), w.dir == 0 ? v3(1, 0, 0) : v3(0, 1, 0), left,
+                      right, top, bottom);
+      continue;
+    }
     // from the foot of one column to the top of the next: one brace per wall bay
     const index_t foot = column_foot[{i0, j0, w.level}].node;
     const index_t top = top_node[{i1, j1, w.level}];
     m.add<wall_brace>({foot, top}, brace_law(o.bay, o.storey));
-    ++hp->brace_count[static_cast<std::size_t>(w.level)];
   }
   // contact: every axis node of every member, about half the node spacing, so members land
   // on each other and not between each other's particles; particles built overlapping (a
@@ -310,7 +406,8 @@ struct house_recorder {
   void on_fracture(const house_model& m, const house_model::fracture_event_type& e) {
     static const char* kinds[] = {"member",          "torsion",         "bending_y",
                                   "bending_z",       "fastener",        "joint_torsion",
-                                  "joint_bending_y", "joint_bending_z", "wall_brace"};
+                                  "joint_bending_y", "joint_bending_z", "wall_brace",
+                                  "nail"};
     failures.push_back(
         {m.time() - t0, kinds[e.store], e.nodes[0], m.particles().position(e.nodes[0])});
   }
@@ -339,7 +436,7 @@ std::vector<std::array<index_t, 2>> axis_segments(const house& h) {
 }
 
 /// A VTK snapshot: every particle; lines for the member axes and walls (broken marked) and
-/// the touching contact pairs (kind 0 member, 1 wall brace, 2 contact).
+/// the touching contact pairs (kind 0 member, 1 wall brace, 2 contact, 3 wall panel edge).
 void write_snapshot(const house& h, const std::filesystem::path& path) {
   const auto& m = h.model;
   const auto& p = m.particles();
@@ -350,6 +447,11 @@ void write_snapshot(const house& h, const std::filesystem::path& path) {
     lines.push_back(braces.nodes[k]);
     kind.push_back(1);
     broken.push_back(braces.broken[k] ? 1 : 0);
+  }
+  for (const auto& e : h.panel_edges) {
+    lines.push_back(e);
+    kind.push_back(3);
+    broken.push_back(0);
   }
   const auto& c = m.contacts();
   for (std::size_t q = 0; q < c.pairs().size(); ++q)
@@ -375,7 +477,7 @@ void write_snapshot(const house& h, const std::filesystem::path& path) {
 
 int run(int argc, char** argv) {
   house_options o;
-  std::string record_x, record_y, format_text, unit_text;
+  std::string record_x, record_y, format_text, unit_text, walls_text = "braces";
   using edem_examples::cli;
   cli cli("house_collapse",
           "A two-storey post-and-beam timber house in 3-D shaken by two horizontal components\n"
@@ -409,9 +511,16 @@ int run(int argc, char** argv) {
               cli::greater(0))
       .option("dt", o.dt, "time step [s] (0: 0.9 of the stable limit)", cli::at_least(0))
       .option("vtk-every-s", o.vtk_every_s, "VTK snapshot interval [s] (0: none)", cli::at_least(0))
-      .option("sample-ms", o.sample_ms, "drift sampling interval [ms]", cli::greater(0));
+      .option("sample-ms", o.sample_ms, "drift sampling interval [ms]", cli::greater(0))
+      .text("walls", walls_text,
+            "the walls: braces (equivalent braces, the default) or nailed (plywood panels "
+            "nailed to the members)",
+            "MODEL");
   if (!cli.parse(argc, argv)) return edem_examples::exit_ok;
   const std::filesystem::path out = cli.out();
+  if (walls_text != "braces" && walls_text != "nailed")
+    throw std::invalid_argument("--walls: '" + walls_text + "'; expected braces or nailed");
+  o.nailed_walls = walls_text == "nailed";
   if (record_x.empty() != record_y.empty())
     throw std::invalid_argument("--record-x and --record-y go together (one file per component)");
   if (!record_x.empty() && format_text.empty())
@@ -450,9 +559,12 @@ int run(int argc, char** argv) {
   const double dt = m.dt();
   std::size_t springs = 0;
   edem::detail::for_each_store(m.stores(), [&](const auto& st) { springs += st.size(); });
-  std::printf("house: %d particles, %zu springs, %zu wall braces (storey 1: %zu), dt = %.3g s\n",
-              m.particles().size(), springs, h.brace_count[0] + h.brace_count[1], h.brace_count[0],
-              dt);
+  std::printf("house: %d particles, %zu springs, %zu wall %s (storey 1: %zu), dt = %.3g s\n",
+              m.particles().size(), springs, h.brace_count[0] + h.brace_count[1],
+              o.nailed_walls ? "panels" : "braces", h.brace_count[0], dt);
+  if (o.nailed_walls)
+    std::printf("house: walls: %zu nail springs for %.0f CN50 nails at 150 mm\n", h.nail_groups,
+                h.nails);
   // the members' springs in the paper's terms, and what their spacing costs a cantilever
   for (const auto& [name, c] : {std::pair{"columns", h.column_calibration},
                                 std::pair{"beams", h.beam_calibration}})
@@ -549,6 +661,7 @@ int run(int argc, char** argv) {
   else
     summary.set_null("collapse_time_s");
   summary.set("collapse_criterion", "mean roof height below half its initial value");
+  summary.set("walls", o.nailed_walls ? "nailed plywood panels" : "equivalent braces");
   summary.set("peak_drift_mm", edem_examples::json_object()
                                    .set("storey1_x", peak[0])
                                    .set("storey1_y", peak[1])

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # demo.house_collapse.outputs: the default house run (demo.house_collapse) collapsed and wrote
-# every output its header lists. -DOUT=<the run's --out directory>.
+# every output its header lists. -DOUT=<the run's --out directory>; -DWALLS=nailed: the run
+# of --walls nailed, whose walls must be panels and whose nails must be among the failures.
 foreach(f drift.csv failures.csv summary.json sequence.svg drift.svg house.pvd)
   if(NOT EXISTS "${OUT}/${f}")
     message(FATAL_ERROR "house_collapse wrote no ${OUT}/${f}")
@@ -10,6 +11,16 @@ file(READ "${OUT}/summary.json" summary)
 string(JSON collapsed GET "${summary}" collapsed)
 if(NOT collapsed)
   message(FATAL_ERROR "house_collapse: the default house did not collapse (summary.json: collapsed = ${collapsed})")
+endif()
+if(WALLS STREQUAL "nailed")
+  string(JSON walls GET "${summary}" walls)
+  if(NOT walls STREQUAL "nailed plywood panels")
+    message(FATAL_ERROR "house_collapse --walls nailed: summary.json says walls = ${walls}")
+  endif()
+  string(JSON nails ERROR_VARIABLE no_nails GET "${summary}" failures_by_kind nail)
+  if(no_nails OR nails LESS 1)
+    message(FATAL_ERROR "house_collapse --walls nailed: no nail failed (${no_nails})")
+  endif()
 endif()
 string(JSON t GET "${summary}" collapse_time_s)
 string(JSON failures GET "${summary}" failures)
