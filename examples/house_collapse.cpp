@@ -27,11 +27,12 @@
 //   drift.csv      time_s, ground accelerations x, y [m/s^2], storey 1 and 2 drifts in x
 //                  and y [mm], mean roof height [m]
 //   failures.csv   order, time_s, kind, particle, x_m, y_m, z_m
-//   summary.json   peak drifts per storey and direction, first failure, collapsed,
+//   summary.json   the wall model, peak drifts per storey and direction, first failure, collapsed,
 //                  collapse_time_s (the mean roof height below half its initial value),
 //                  run figures (steps, steps per second, springs, contacts per step)
 //   house.pvd + vtk/house_*.vtp  snapshots for ParaView: particles, springs (broken ones
-//                  marked), touching contact pairs
+//                  marked), touching contact pairs; with --walls nailed the panels' edges and
+//                  the panel nodes whose nail spring broke (nail_broken)
 //   sequence.svg   the house seen from the south (x-z) at six moments of the run
 //   drift.svg      the storey drift histories
 #include <edem_examples/cli.hpp>
@@ -166,13 +167,14 @@ edem::trilinear::params<double> brace_law(double w, double h) {
 /// pass through the members' axis nodes, with plate springs out of its plane, nailed around
 /// its edge to the columns, the beam above and the beam below (on the ground storey, to fixed
 /// points: the foundation sill). Each nail spring stands for the CN50 nails at the paper's
-/// 150 mm spacing along its share of the edge: the CN50 envelope (Table 1) with its loads
-/// times their count, and the pinched hysteresis. One sheet per bay, no middle stud.
+/// 150 mm spacing along its share of the edge (a corner: of both edges): the CN50 envelope
+/// (Table 1) with its loads times their count (share / 150 mm), and the pinched hysteresis.
+/// One sheet per bay, no middle stud.
 void add_nailed_wall(house& h, const house_options& o, const v3& origin, const v3& along,
                      const eb::member_3d& left, const eb::member_3d& right,
                      const eb::member_3d& top, const eb::member_3d* bottom) {
   auto& m = h.model;
-  const double spacing = 0.150;  // m, the paper's wall: nails every 150 mm at most
+  const double spacing = 0.150;  // m, the paper's wall's nail spacing (perimeter / 150 mm nails)
   eb::panel_spec<double> ps;
   ps.width = o.bay;
   ps.height = o.storey;
@@ -190,49 +192,50 @@ void add_nailed_wall(house& h, const house_options& o, const v3& origin, const v
   for (const auto* edges : {&sheet.horizontal_springs, &sheet.vertical_springs})
     for (const std::size_t k : *edges) h.panel_edges.push_back(m.springs<rod>().nodes[k]);
   const int nx = sheet.nx(), ny = sheet.ny();
-  const auto law = [&](double length) {
-    const double n = length / spacing;
-    auto p = edem::paper::cn50<double>();
-    p.p1 *= n;
-    p.p2 *= n;
-    p.p3 *= n;
-    h.nails += n;
-    return p;
+  if (static_cast<std::size_t>(nx) + 1 != top.nodes.size() ||
+      static_cast<std::size_t>(ny) + 1 != left.nodes.size())
+    throw std::logic_error("house_collapse: a wall panel's grid is not the members' nodes");
+  // each edge node's share of an edge (half the cells on either side along it)
+  const auto share = [](const std::vector<double>& v, int k) {
+    const auto q = static_cast<std::size_t>(k);
+    return (q > 0 ? (v[q] - v[q - 1]) / 2 : 0.0) + (q + 1 < v.size() ? (v[q + 1] - v[q]) / 2 : 0.0);
   };
-  const auto nail = [&](int i, int j, index_t frame, double length) {
-    const index_t q = sheet.node(i, j);
-    const double apart = (m.particles().position(q) - m.particles().position(frame)).norm();
-    if (apart > 1e-9)
-      throw std::logic_error("house_collapse: a wall panel node is " + std::to_string(apart) +
-                             " m from its member node");
-    m.add<nail_group>({q, frame}, law(length));
-    ++h.nail_groups;
-  };
-  // each edge node's share of its edge (half the cells on either side along it)
-  const auto share = [&](const std::vector<double>& v, std::size_t k) {
-    return (k > 0 ? (v[k] - v[k - 1]) / 2 : 0.0) + (k + 1 < v.size() ? (v[k + 1] - v[k]) / 2 : 0.0);
-  };
-  for (int j = 0; j <= ny; ++j) {
-    const auto k = static_cast<std::size_t>(j);
-    nail(0, j, left.nodes[k], share(sheet.ys, k));
-    nail(nx, j, right.nodes[k], share(sheet.ys, k));
-  }
-  for (int i = 0; i <= nx; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    // the corners: on the columns' end nodes (above), and the beams' share along the edge
-    const index_t at_top = (i == 0 || i == nx) ? (i == 0 ? left.last() : right.last()) : top.nodes[k];
-    nail(i, ny, at_top, share(sheet.xs, k));
-    index_t at_bottom;
-    if (i == 0 || i == nx) {
-      at_bottom = i == 0 ? left.first() : right.first();
-    } else if (bottom) {
-      at_bottom = bottom->nodes[k];
-    } else {
-      at_bottom = m.add_particle(m.particles().position(sheet.node(i, 0)), 1.0);
-      m.fix(at_bottom);
+  // one nail spring per edge node, for the nails on its share of the edge(s) it lies on (a
+  // corner: both), to the member node at the same point; the bottom edge of the ground
+  // storey's panels to fixed points (the sill), their corners to the column feet
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const bool side = i == 0 || i == nx, top_edge = j == ny, bottom_edge = j == 0;
+      if (!side && !top_edge && !bottom_edge) continue;
+      const double length = (side ? share(sheet.ys, j) : 0.0) +
+                            (top_edge || bottom_edge ? share(sheet.xs, i) : 0.0);
+      const auto& column = i == 0 ? left : right;
+      index_t frame;
+      if (side) {
+        frame = column.nodes[static_cast<std::size_t>(j)];
+      } else if (top_edge) {
+        frame = top.nodes[static_cast<std::size_t>(i)];
+      } else if (bottom) {
+        frame = bottom->nodes[static_cast<std::size_t>(i)];
+      } else {
+        frame = m.add_particle(m.particles().position(sheet.node(i, 0)), 1.0);
+        m.fix(frame);
+      }
+      const index_t q = sheet.node(i, j);
+      const double apart = (m.particles().position(q) - m.particles().position(frame)).norm();
+      if (apart > 1e-9)
+        throw std::logic_error("house_collapse: a wall panel node is " + std::to_string(apart) +
+                               " m from its member node");
+      // the CN50 envelope (Table 1) for length / spacing nails: loads times the count
+      const double count = length / spacing;
+      auto law = edem::paper::cn50<double>();
+      law.p1 *= count;
+      law.p2 *= count;
+      law.p3 *= count;
+      m.add<nail_group>({q, frame}, law);
+      h.nails += count;
+      ++h.nail_groups;
     }
-    nail(i, 0, at_bottom, share(sheet.xs, k));
-  }
 }
 
 std::unique_ptr<house> build_house(const house_options& o) {
@@ -341,11 +344,11 @@ std::unique_ptr<house> build_house(const house_options& o) {
     const int i1 = w.dir == 0 ? w.bay + 1 : w.line, j1 = w.dir == 0 ? w.line : w.bay + 1;
     ++hp->brace_count[static_cast<std::size_t>(w.level)];
     if (o.nailed_walls) {
-      const auto& left = hp->members[column_index[{i0, j0, w.level}]];
-      const auto& right = hp->members[column_index[{i1, j1, w.level}]];
-      const auto& top = hp->members[beam_index[{w.level, w.dir, w.line, w.bay}]];
+      const auto& left = hp->members[column_index.at({i0, j0, w.level})];
+      const auto& right = hp->members[column_index.at({i1, j1, w.level})];
+      const auto& top = hp->members[beam_index.at({w.level, w.dir, w.line, w.bay})];
       const eb::member_3d* bottom =
-          w.level == 0 ? nullptr : &hp->members[beam_index[{w.level - 1, w.dir, w.line, w.bay}]];
+          w.level == 0 ? nullptr : &hp->members[beam_index.at({w.level - 1, w.dir, w.line, w.bay})];
       add_nailed_wall(*hp, o, grid(i0, j0, w.level), w.dir == 0 ? v3(1, 0, 0) : v3(0, 1, 0), left,
                       right, top, bottom);
       continue;
@@ -408,6 +411,8 @@ struct house_recorder {
                                   "bending_z",       "fastener",        "joint_torsion",
                                   "joint_bending_y", "joint_bending_z", "wall_brace",
                                   "nail"};
+    static_assert(std::size(kinds) == std::tuple_size_v<house_model::stores_type>,
+                  "a name per spring type of house_model, in its order");
     failures.push_back(
         {m.time() - t0, kinds[e.store], e.nodes[0], m.particles().position(e.nodes[0])});
   }
@@ -460,7 +465,10 @@ void write_snapshot(const house& h, const std::filesystem::path& path) {
       kind.push_back(2);
       broken.push_back(0);
     }
-  std::vector<int> joint_broken(p.mass.size(), 0);
+  std::vector<int> joint_broken(p.mass.size(), 0), nail_broken(p.mass.size(), 0);
+  const auto& nails = m.springs<nail_group>();
+  for (std::size_t k = 0; k < nails.size(); ++k)
+    if (nails.broken[k]) nail_broken[static_cast<std::size_t>(nails.nodes[k][0])] = 1;
   const auto& f = m.springs<fastener>();
   for (std::size_t k = 0; k < f.size(); ++k)
     if (f.broken[k]) joint_broken[static_cast<std::size_t>(f.nodes[k][1])] = 1;
@@ -471,7 +479,8 @@ void write_snapshot(const house& h, const std::filesystem::path& path) {
       .add_line_ints("kind", kind)
       .add_line_ints("broken", broken)
       .add_point_vectors("displacement", u, 3)
-      .add_point_ints("joint_broken", joint_broken);
+      .add_point_ints("joint_broken", joint_broken)
+      .add_point_ints("nail_broken", nail_broken);
   v.save(path);
 }
 
@@ -521,6 +530,15 @@ int run(int argc, char** argv) {
   if (walls_text != "braces" && walls_text != "nailed")
     throw std::invalid_argument("--walls: '" + walls_text + "'; expected braces or nailed");
   o.nailed_walls = walls_text == "nailed";
+  if (o.nailed_walls) {  // the panels' cells are the members' segments: the lattice's range
+    const double ratio = (o.bay / o.beam_segments) / (o.storey / o.column_segments);
+    if (!(ratio > 1 / std::sqrt(3.0) && ratio < std::sqrt(3.0)))
+      throw std::invalid_argument(
+          "--walls nailed: panel cells of " + std::to_string(o.bay / o.beam_segments) + " m x " +
+          std::to_string(o.storey / o.column_segments) +
+          " m (--beam-segments, --column-segments); expected a side ratio between 1/sqrt(3) and "
+          "sqrt(3), the panel lattice's isotropic range");
+  }
   if (record_x.empty() != record_y.empty())
     throw std::invalid_argument("--record-x and --record-y go together (one file per component)");
   if (!record_x.empty() && format_text.empty())
