@@ -190,6 +190,15 @@ struct panel {
   [[nodiscard]] vec<S, 2> node_position(int i, int j) const {
     return {xs[static_cast<std::size_t>(i)], ys[static_cast<std::size_t>(j)]};
   }
+  /// m, the length along x that grid line i owns: half the cells on either side of it
+  /// (tributary_y: the same along y for grid line j).
+  [[nodiscard]] S tributary_x(int i) const { return tributary(xs, i); }
+  [[nodiscard]] S tributary_y(int j) const { return tributary(ys, j); }
+  static S tributary(const std::vector<S>& lines, int k) {
+    const auto q = static_cast<std::size_t>(k);
+    return (q > 0 ? (lines[q] - lines[q - 1]) / S(2) : S(0)) +
+           (q + 1 < lines.size() ? (lines[q + 1] - lines[q]) / S(2) : S(0));
+  }
   [[nodiscard]] const lattice_cell<S>& cell(int i, int j) const {
     return cells[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx()) +
                  static_cast<std::size_t>(i)];

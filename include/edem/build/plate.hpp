@@ -94,16 +94,11 @@ plate add_plate_springs(Model& m, const panel<typename Model::scalar>& sheet,
   }
   const S g = sheet.shear_modulus;
   const auto at = [](const std::vector<S>& v, int k) { return v[static_cast<std::size_t>(k)]; };
-  // tributary width of grid line k of n + 1 lines at coordinates v
-  const auto tributary = [&](const std::vector<S>& v, int k, int n) {
-    return (k > 0 ? (at(v, k) - at(v, k - 1)) / S(2) : S(0)) +
-           (k < n ? (at(v, k + 1) - at(v, k)) / S(2) : S(0));
-  };
 
   plate out;
   for (int j = 0; j <= ny; ++j) {
     const int jn = j < ny ? j + 1 : j - 1;
-    const S b = tributary(sheet.ys, j, ny);
+    const S b = sheet.tributary_y(j);
     for (int i = 1; i < nx; ++i) {
       const S l = (at(sheet.xs, i + 1) - at(sheet.xs, i - 1)) / S(2);
       const std::array<index_t, 5> nodes = {sheet.node(i, j), sheet.node(i - 1, j),
@@ -115,7 +110,7 @@ plate add_plate_springs(Model& m, const panel<typename Model::scalar>& sheet,
   }
   for (int i = 0; i <= nx; ++i) {
     const int in = i < nx ? i + 1 : i - 1;
-    const S a = tributary(sheet.xs, i, nx);
+    const S a = sheet.tributary_x(i);
     for (int j = 1; j < ny; ++j) {
       const S l = (at(sheet.ys, j + 1) - at(sheet.ys, j - 1)) / S(2);
       const std::array<index_t, 5> nodes = {sheet.node(i, j), sheet.node(i, j - 1),
