@@ -49,6 +49,7 @@
 #include <edem/loading/ground_motion.hpp>
 #include <edem/loading/synthetic.hpp>
 #include <edem/params/paper.hpp>
+#include <edem/specimens/shear_wall.hpp>
 
 #include <algorithm>
 #include <array>
@@ -119,7 +120,7 @@ struct house {
   std::vector<eb::member_3d> members;
   std::vector<int> member_kind;  // 0 column, 1 beam
   std::vector<index_t> floor_nodes, roof_nodes, base_nodes;
-  std::vector<std::size_t> brace_count;  // per storey (the walls' count with --walls nailed)
+  std::vector<std::size_t> wall_count;  // wall bays per storey (braces or panels)
   std::size_t nail_groups = 0;
   std::vector<std::array<index_t, 2>> panel_edges;  // --walls nailed: the lattices' edges
   double nails = 0;  // CN50 nails the groups stand for
@@ -174,13 +175,14 @@ void add_nailed_wall(house& h, const house_options& o, const v3& origin, const v
                      const eb::member_3d& left, const eb::member_3d& right,
                      const eb::member_3d& top, const eb::member_3d* bottom) {
   auto& m = h.model;
-  const double spacing = 0.150;  // m, the paper's wall's nail spacing (perimeter / 150 mm nails)
+  const edem::specimens::shear_wall_params paper_wall;  // its panel and nail spacing
+  const double spacing = paper_wall.nail_spacing;  // m: perimeter / spacing nails
   eb::panel_spec<double> ps;
   ps.width = o.bay;
   ps.height = o.storey;
-  ps.thickness = 0.0089;
-  ps.shear_modulus = 0.5e9;
-  ps.density = 550;
+  ps.thickness = paper_wall.panel_thickness;
+  ps.shear_modulus = paper_wall.panel_shear_modulus;
+  ps.density = paper_wall.panel_density;
   ps.cell = std::max(o.bay, o.storey);  // the cells are the members' segments (through)
   for (std::size_t k = 0; k < top.nodes.size(); ++k)
     ps.through.push_back({o.bay * static_cast<double>(k) / static_cast<double>(top.nodes.size() - 1), 0.0});
@@ -195,11 +197,6 @@ void add_nailed_wall(house& h, const house_options& o, const v3& origin, const v
   if (static_cast<std::size_t>(nx) + 1 != top.nodes.size() ||
       static_cast<std::size_t>(ny) + 1 != left.nodes.size())
     throw std::logic_error("house_collapse: a wall panel's grid is not the members' nodes");
-  // each edge node's share of an edge (half the cells on either side along it)
-  const auto share = [](const std::vector<double>& v, int k) {
-    const auto q = static_cast<std::size_t>(k);
-    return (q > 0 ? (v[q] - v[q - 1]) / 2 : 0.0) + (q + 1 < v.size() ? (v[q + 1] - v[q]) / 2 : 0.0);
-  };
   // one nail spring per edge node, for the nails on its share of the edge(s) it lies on (a
   // corner: both), to the member node at the same point; the bottom edge of the ground
   // storey's panels to fixed points (the sill), their corners to the column feet
@@ -207,8 +204,9 @@ void add_nailed_wall(house& h, const house_options& o, const v3& origin, const v
     for (int i = 0; i <= nx; ++i) {
       const bool side = i == 0 || i == nx, top_edge = j == ny, bottom_edge = j == 0;
       if (!side && !top_edge && !bottom_edge) continue;
-      const double length = (side ? share(sheet.ys, j) : 0.0) +
-                            (top_edge || bottom_edge ? share(sheet.xs, i) : 0.0);
+      // its share of the edge(s): half the cells on either side along each
+      const double length = (side ? sheet.tributary_y(j) : 0.0) +
+                            (top_edge || bottom_edge ? sheet.tributary_x(i) : 0.0);
       const auto& column = i == 0 ? left : right;
       index_t frame;
       if (side) {
@@ -338,11 +336,11 @@ std::unique_ptr<house> build_house(const house_options& o) {
       for (int j = 0; j < n; ++j)
         (level == 0 ? hp->floor_nodes : hp->roof_nodes).push_back(top_node[{i, j, level}]);
   }
-  hp->brace_count = {0, 0};
+  hp->wall_count = {0, 0};
   for (const auto& w : walls) {
     const int i0 = w.dir == 0 ? w.bay : w.line, j0 = w.dir == 0 ? w.line : w.bay;
     const int i1 = w.dir == 0 ? w.bay + 1 : w.line, j1 = w.dir == 0 ? w.line : w.bay + 1;
-    ++hp->brace_count[static_cast<std::size_t>(w.level)];
+    ++hp->wall_count[static_cast<std::size_t>(w.level)];
     if (o.nailed_walls) {
       const auto& left = hp->members[column_index.at({i0, j0, w.level})];
       const auto& right = hp->members[column_index.at({i1, j1, w.level})];
@@ -578,8 +576,8 @@ int run(int argc, char** argv) {
   std::size_t springs = 0;
   edem::detail::for_each_store(m.stores(), [&](const auto& st) { springs += st.size(); });
   std::printf("house: %d particles, %zu springs, %zu wall %s (storey 1: %zu), dt = %.3g s\n",
-              m.particles().size(), springs, h.brace_count[0] + h.brace_count[1],
-              o.nailed_walls ? "panels" : "braces", h.brace_count[0], dt);
+              m.particles().size(), springs, h.wall_count[0] + h.wall_count[1],
+              o.nailed_walls ? "panels" : "braces", h.wall_count[0], dt);
   if (o.nailed_walls)
     std::printf("house: walls: %zu nail springs for %.0f CN50 nails at 150 mm\n", h.nail_groups,
                 h.nails);
