@@ -694,16 +694,22 @@ class basic_shear_wall {
     return m_model.template add<tie_rod_spring>({anchor, top}, {tie_rod_stiffness()});
   }
 
-  /// The model's position of plane point (x, y) (3-D: in the plane z = 0).
-  static vector point(S x, S y) {
+  /// The model's position of plane point (x, y) (3-D: in the wall's plane, m_plane).
+  vector point(S x, S y) const {
     if constexpr (D == 2) {
       return v2(x, y);
     } else {
-      return vector(x, y, S(0));
+      return m_plane.at(v2(x, y));
     }
   }
   /// The model's direction of plane direction d.
-  static vector direction(const v2& d) { return point(d[0], d[1]); }
+  vector direction(const v2& d) const {
+    if constexpr (D == 2) {
+      return d;
+    } else {
+      return m_plane.direction(d);
+    }
+  }
 
   shear_wall_params m_p;
   nail_params m_nail;
