@@ -52,6 +52,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -126,6 +127,15 @@ void validate(const member_3d_spec<S>& s) {
   require_positive("member density [kg/m^3]", s.density);
   require(s.segments >= 1, "member segments", s.segments, ">= 1");
   edem::detail::require_non_negative("member orientation arm [m]", s.arm);
+}
+
+/// The frame_rotation nodes (J, A, QA, B, QB) at interior node k of a chain whose segment s
+/// runs from nodes[s] to nodes[s + 1] with orientation particle orientation[s]: segment k - 1
+/// and segment k, across node k.
+inline std::array<index_t, 5> interior_frame_nodes(const std::vector<index_t>& nodes,
+                                                   const std::vector<index_t>& orientation,
+                                                   std::size_t k) {
+  return {nodes[k], nodes[k - 1], orientation[k - 1], nodes[k + 1], orientation[k]};
 }
 }  // namespace detail3d
 
@@ -228,8 +238,7 @@ member_3d add_member_3d(Model& m, const member_3d_spec<typename Model::scalar>& 
     m.template add<Axial>({out.nodes[k + 1], out.orientation[k]}, {k_arm});
   }
   for (std::size_t k = 1; k < static_cast<std::size_t>(n); ++k) {
-    const std::array<index_t, 5> j = {out.nodes[k], out.nodes[k - 1], out.orientation[k - 1],
-                                      out.nodes[k + 1], out.orientation[k]};
+    const auto j = detail3d::interior_frame_nodes(out.nodes, out.orientation, k);
     m.template add<Torsion>(j, {s.shear_modulus * s.section.j / length});
     m.template add<BendY>(j, {s.moe * s.section.iy / length});
     m.template add<BendZ>(j, {s.moe * s.section.iz / length});

@@ -96,8 +96,7 @@ planar_member_3d<typename Model::scalar> add_frame_member_3d(
   }
   for (std::size_t k = 1; k + 1 < n; ++k) {
     const S arms = (out.stations[k] - out.stations[k - 1]) + (out.stations[k + 1] - out.stations[k]);
-    const std::array<index_t, 5> j = {out.nodes[k], out.nodes[k - 1], out.orientation[k - 1],
-                                      out.nodes[k + 1], out.orientation[k]};
+    const auto j = detail3d::interior_frame_nodes(out.nodes, out.orientation, k);
     out.torsion_springs.push_back(
         m.template add<Torsion>(j, {S(2) * shear_modulus * sec.j / arms}));
     out.out_of_plane_springs.push_back(
